@@ -1,0 +1,15 @@
+add_library(slidelab_cli_lib
+  check_command.cc
+  engines_command.cc
+  modes_command.cc
+  modes_report.cc
+  result_plot.cc
+  run_command.cc
+  scenario_options.cc
+  summary_table.cc
+)
+target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11)
+
+add_executable(slidelab main.cc)
+target_link_libraries(slidelab PRIVATE slidelab_cli_lib)
+set_target_properties(slidelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

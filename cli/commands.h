@@ -1,0 +1,26 @@
+#pragma once
+// The slidelab verbs: each registers its options on the CLI11 app and returns its exit code.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace slidelab::cli {
+
+using Action = std::function<int()>;
+
+// Each adds a subcommand and sets *action to run it when it is the one chosen.
+void AddRunCommand(CLI::App& app, Action* action);
+void AddCheckCommand(CLI::App& app, Action* action);
+void AddModesCommand(CLI::App& app, Action* action);
+void AddEnginesCommand(CLI::App& app, Action* action);
+
+// The options every scenario-reading verb shares.
+struct ScenarioOptions {
+  std::vector<std::string> overrides;  // --set key.path=value
+};
+void AddScenarioOptions(CLI::App* command, ScenarioOptions* options);
+
+}  // namespace slidelab::cli

@@ -1,0 +1,22 @@
+configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+
+add_library(slidelab_core
+  atomic_file.cc
+  body_model.cc
+  linear_response.cc
+  record_reader.cc
+  result.cc
+  result_writer.cc
+  scenario.cc
+  scenario_json.cc
+  scenario_loader.cc
+  scenario_sections.cc
+  sliding_solver.cc
+  slip_integrator.cc
+  summary.cc
+  table_motion.cc
+  yaml_reader.cc
+)
+add_library(slidelab::core ALIAS slidelab_core)
+target_include_directories(slidelab_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(slidelab_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,84 @@
+#pragma once
+// Typed, checked reading of one YAML mapping: every error names the file, line, key path, rule and
+// value; keys left unread are reported as unknown. The scenario loader and the section registry use it.
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace slidelab {
+
+// Where a node came from: "file:line" or "--set" for a command-line override.
+std::string DescribeLocation(const std::string& file, const YAML::Node& node);
+
+// Throws InputError "FILE:LINE: PATH: RULE (got VALUE)".
+[[noreturn]] void FailAt(const std::string& file, const YAML::Node& node, const std::string& path,
+                         const std::string& rule, const std::string& value);
+
+class MappingReader {
+ public:
+  // `node` may be null or undefined (an absent section): it then reads as an empty mapping.
+  MappingReader(YAML::Node node, std::string path, const std::string& file);
+
+  bool has(const std::string& key) const;
+  // A finite number; the default applies when the key is absent, else the key is required.
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt);
+  int integer(const std::string& key, std::optional<int> fallback = std::nullopt);
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  std::vector<double> numbers(const std::string& key);  // a sequence of finite numbers
+  // One of the named choices, mapped to its value.
+  template <typename Enum>
+  Enum choice(const std::string& key, std::initializer_list<std::pair<const char*, Enum>> choices,
+              std::optional<Enum> fallback = std::nullopt);
+
+  MappingReader child(const std::string& key, bool required = false);
+  // The mappings of a sequence, each with its path "key.i".
+  std::vector<MappingReader> children(const std::string& key, bool required = false);
+
+  // Rules on a value already read (they fail at the key's line).
+  void require(bool ok, const std::string& key, const std::string& rule, double value) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& rule, const std::string& value) const;
+
+  // Throws for the first key that was never read: it is unknown here.
+  void reject_unknown() const;
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return *file_; }
+  const YAML::Node& node() const { return node_; }
+  std::string key_path(const std::string& key) const;
+
+ private:
+  YAML::Node scalar_node(const std::string& key);
+  YAML::Node node_;
+  std::string path_;
+  const std::string* file_;
+  std::set<std::string> read_;
+};
+
+template <typename Enum>
+Enum MappingReader::choice(const std::string& key,
+                           std::initializer_list<std::pair<const char*, Enum>> choices,
+                           std::optional<Enum> fallback) {
+  std::string names;
+  for (const auto& [name, value] : choices) names += (names.empty() ? "" : " | ") + std::string(name);
+  if (!has(key)) {
+    if (fallback) {
+      read_.insert(key);
+      return *fallback;
+    }
+    fail(key, "is required (one of " + names + ")", "nothing");
+  }
+  const std::string given = text(key);
+  for (const auto& [name, value] : choices) {
+    if (given == name) return value;
+  }
+  fail(key, "must be one of " + names, "'" + given + "'");
+}
+
+}  // namespace slidelab

@@ -1,0 +1,7 @@
+#pragma once
+#include "engines/engine_registry.h"
+
+namespace slidelab {
+// Registers every engine this source tree has, compiled in or as a stub.
+void RegisterBuiltinEngines(EngineRegistry* registry);
+}  // namespace slidelab

@@ -1,0 +1,13 @@
+#include "engines/bullet/factory.h"
+
+namespace slidelab {
+
+EngineEntry BulletEngineEntry() {
+  EngineEntry entry;
+  entry.name = "bullet";
+  entry.description = "the bullet physics engine (not in this build)";
+  entry.not_compiled_reason = "this build has no bullet adapter";
+  return entry;
+}
+
+}  // namespace slidelab

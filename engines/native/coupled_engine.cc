@@ -1,0 +1,35 @@
+// coupled: the base and the flexible body solved together (the study's formulation, DESIGN.md).
+#include "engines/native/native_engines.h"
+#include "engines/native/native_problem.h"
+
+namespace slidelab {
+
+namespace {
+
+class CoupledEngine : public Engine {
+ public:
+  std::string name() const override { return "coupled"; }
+  std::string description() const override {
+    return "base and flexible body solved together (Botero and Romo's formulation), exact stick/slip phases";
+  }
+  std::optional<std::string> CannotRun(const Scenario&) const override { return std::nullopt; }
+
+ protected:
+  Result DoRun(const Scenario& scenario) const override {
+    const SlidingProblem problem = NativeProblem(scenario);
+    const SolverSettings settings = NativeSettings(scenario, problem.body);
+    const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+    Result result = MakeResult(name(), scenario);
+    const SolverStats stats = SolveSliding(problem, table, settings, &result);
+    result.engine_info = NativeInfo("coupled", settings, stats);
+    return result;
+  }
+};
+
+}  // namespace
+
+EngineEntry CoupledEngineEntry() {
+  return {"coupled", CoupledEngine().description(), [] { return std::make_unique<CoupledEngine>(); }, "", {}};
+}
+
+}  // namespace slidelab

@@ -1,0 +1,72 @@
+#include "engines/native/native_problem.h"
+
+#include "core/body_model.h"
+
+namespace slidelab {
+
+SlidingProblem NativeProblem(const Scenario& scenario) {
+  SlidingProblem problem;
+  problem.body = BuildBodyModel(scenario.body);
+  problem.gravity_along = scenario.gravity_along_plane();
+  problem.normal_force = scenario.normal_force();
+  problem.friction = scenario.interface.friction;
+  problem.fixed_base = scenario.interface.condition == InterfaceCondition::kFixed;
+  problem.downslope_only = scenario.interface.sliding == SlidingDirection::kDownslopeOnly;
+  return problem;
+}
+
+SlidingProblem RigidProblem(const Scenario& scenario) {
+  SlidingProblem problem = NativeProblem(scenario);
+  BodyModel rigid;
+  rigid.base_mass = scenario.total_mass();
+  rigid.node_mass.resize(0);
+  rigid.heights.resize(0);
+  rigid.stiffness.resize(0, 0);
+  rigid.damping.resize(0, 0);
+  problem.body = rigid;
+  return problem;
+}
+
+SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body) {
+  SolverSettings settings;
+  settings.output_dt = scenario.simulation.output_dt;
+  settings.tolerance = scenario.simulation.tolerance;
+  settings.end_time = scenario.excitation.end_time();
+  settings.max_step = AutomaticMaxStep(body, scenario.excitation);
+  return settings;
+}
+
+nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSettings& settings, const SolverStats& stats) {
+  nlohmann::ordered_json info;
+  info["formulation"] = formulation;
+  info["scheme"] = "exact";
+  info["method"] = "stick and Coulomb-slip phases in closed form (complex modal propagation), switches located "
+                   "on the exact solution; velocity-dependent slip by Dormand-Prince 5(4)";
+  info["output_dt_s"] = settings.output_dt;
+  info["internal_step_s"] = stats.internal_step;
+  info["event_time_tolerance_s"] = settings.event_time_tolerance;
+  info["rk_tolerance"] = settings.tolerance;
+  info["steps"] = stats.steps;
+  info["accelerations"] = "exact, from the equations of motion";
+  return info;
+}
+
+void ExpandRigidPlates(const Result& rigid, Result* target) {
+  const ChannelLayout from(0);
+  const int plates = static_cast<int>(target->channels.size()) == ChannelLayout(0).count
+                         ? 0
+                         : (static_cast<int>(target->channels.size()) - ChannelLayout(0).count) / 2;
+  const ChannelLayout to(plates);
+  target->columns.assign(to.count, {});
+  auto copy = [&](int source, int destination) { target->columns[destination] = rigid.columns[source]; };
+  for (int c = 0; c <= from.base_acc; ++c) copy(c, c);
+  for (int i = 0; i < plates; ++i) {
+    copy(from.base_acc, to.plate_acc(i));  // a rigid body: every plate moves with the base
+    target->columns[to.plate_disp(i)].assign(rigid.rows(), 0.0);
+  }
+  const int tail = from.count - from.friction_force;
+  for (int c = 0; c < tail; ++c) copy(from.friction_force + c, to.friction_force + c);
+  target->events = rigid.events;
+}
+
+}  // namespace slidelab

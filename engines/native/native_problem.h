@@ -1,0 +1,20 @@
+#pragma once
+// The scenario as the native solver's problem and settings, shared by the three formulations.
+
+#include "core/scenario.h"
+#include "core/sliding_solver.h"
+
+namespace slidelab {
+
+SlidingProblem NativeProblem(const Scenario& scenario);
+// The problem with the whole body lumped into a rigid block of the total mass.
+SlidingProblem RigidProblem(const Scenario& scenario);
+SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body);
+// What every native result records of how it ran.
+nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSettings& settings, const SolverStats& stats);
+
+// Copies a result laid out for `source_plates` plates into the layout of `target` (its scenario's
+// plates), filling plate channels with `fill` (plate index, row) when the source has none.
+void ExpandRigidPlates(const Result& rigid, Result* target);
+
+}  // namespace slidelab

@@ -1,0 +1,38 @@
+// newmark: the body taken as one rigid block of its total mass (Newmark 1965).
+#include "engines/native/native_engines.h"
+#include "engines/native/native_problem.h"
+
+namespace slidelab {
+
+namespace {
+
+class NewmarkEngine : public Engine {
+ public:
+  std::string name() const override { return "newmark"; }
+  std::string description() const override { return "the body as one rigid block of its total mass (Newmark)"; }
+  std::optional<std::string> CannotRun(const Scenario&) const override { return std::nullopt; }
+
+ protected:
+  Result DoRun(const Scenario& scenario) const override {
+    const SlidingProblem problem = RigidProblem(scenario);
+    const SolverSettings settings = NativeSettings(scenario, problem.body);
+    const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+    Result rigid = MakeResult(name(), scenario);
+    rigid.channels = StandardChannels(0);
+    rigid.columns.assign(rigid.channels.size(), {});
+    const SolverStats stats = SolveSliding(problem, table, settings, &rigid);
+    Result result = MakeResult(name(), scenario);
+    ExpandRigidPlates(rigid, &result);
+    result.engine_info = NativeInfo("newmark", settings, stats);
+    result.engine_info["plates"] = "rigid: every plate moves with the base (plateK_disp = 0)";
+    return result;
+  }
+};
+
+}  // namespace
+
+EngineEntry NewmarkEngineEntry() {
+  return {"newmark", NewmarkEngine().description(), [] { return std::make_unique<NewmarkEngine>(); }, "", {}};
+}
+
+}  // namespace slidelab

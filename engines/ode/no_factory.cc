@@ -1,0 +1,13 @@
+#include "engines/ode/factory.h"
+
+namespace slidelab {
+
+EngineEntry OdeEngineEntry() {
+  EngineEntry entry;
+  entry.name = "ode";
+  entry.description = "the ode physics engine (not in this build)";
+  entry.not_compiled_reason = "this build has no ode adapter";
+  return entry;
+}
+
+}  // namespace slidelab
