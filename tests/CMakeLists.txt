@@ -1,1 +1,17 @@
 include(GoogleTest)
+
+# One test program per source file, mirroring core/ and engines/.
+function(slidelab_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE slidelab::engines GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SLIDELAB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    SLIDELAB_BINARY="$<TARGET_FILE:slidelab>")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(engines)
+add_subdirectory(cli)

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds in Release, and runs the reference study (fixed and free) through
+# the native engines, writing under out/ and printing the summary table.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+build/slidelab run scenarios/botero_romo_fixed.yaml scenarios/botero_romo_free.yaml \
+  --engines coupled,decoupled,newmark --out out --plot

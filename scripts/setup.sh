@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages slidelab builds, tests and renders with (only those missing),
+# then configures and builds it in Release under build/. Run as root on a fresh machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Every library and tool the build, the tests and the demo use, by Debian package name.
+PACKAGES=(
+  build-essential cmake pkg-config          # compiler, CMake/CTest
+  libyaml-cpp-dev                           # scenario files
+  libeigen3-dev                             # body matrices, modes, exact propagation
+  nlohmann-json3-dev                        # JSON outputs
+  libcli11-dev                              # command line
+  libfmt-dev                                # formatting of CSV and tables
+  libgtest-dev libgmock-dev                 # the test suite
+  libbenchmark-dev                          # bench/
+  gnuplot-nox                               # run --plot and compare plots (pngcairo)
+  libbullet-dev                             # the bullet engine (double-precision libraries)
+  libode-dev                                # the ode engine
+  libosmesa6-dev                            # off-screen rendering
+  ffmpeg                                    # MP4 encoding
+)
+
+missing=()
+for package in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build build -j"$(nproc)"

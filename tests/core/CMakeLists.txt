@@ -1,0 +1,1 @@
+slidelab_add_test(table_motion_test table_motion_test.cc)
