@@ -1,6 +1,7 @@
 #include "core/linear_response.h"
 
 #include <cmath>
+#include <vector>
 
 #include "core/error.h"
 
@@ -10,14 +11,12 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// phi1(z) = (e^z - 1) / z and phi2(z) = (e^z - 1 - z) / z^2, by series where the closed form cancels.
-void Phi12(Complex z, Complex* phi1, Complex* phi2) {
-  if (std::abs(z) < 0.5) {
-    Complex term1 = 1.0;  // z^k / (k+1)!
-    Complex term2 = 0.5;  // z^k / (k+2)!
-    Complex sum1 = term1;
-    Complex sum2 = term2;
-    for (int k = 1; k < 18; ++k) {
+// phi1(z) = (e^z - 1) / z and phi2(z) = (e^z - 1 - z) / z^2, given e = e^z; by series where the
+// closed form cancels (|z| < 0.1: ten terms leave < 1e-17).
+void Phi12(Complex z, Complex e, Complex* phi1, Complex* phi2) {
+  if (std::norm(z) < 0.01) {
+    Complex term1 = 1.0, term2 = 0.5, sum1 = 1.0, sum2 = 0.5;
+    for (int k = 1; k < 11; ++k) {
       term1 *= z / static_cast<double>(k + 1);
       term2 *= z / static_cast<double>(k + 2);
       sum1 += term1;
@@ -27,15 +26,25 @@ void Phi12(Complex z, Complex* phi1, Complex* phi2) {
     *phi2 = sum2;
     return;
   }
-  const Complex e = std::exp(z);
   *phi1 = (e - 1.0) / z;
   *phi2 = (e - 1.0 - z) / (z * z);
 }
 
-Complex Phi1(Complex z) {
-  Complex phi1, phi2;
-  Phi12(z, &phi1, &phi2);
-  return phi1;
+Complex Phi1Series(Complex z) {
+  Complex term = 1.0, sum = 1.0;
+  for (int k = 1; k < 11; ++k) {
+    term *= z / static_cast<double>(k + 1);
+    sum += term;
+  }
+  return sum;
+}
+
+// int_0^tau e^{lambda (tau - s)} e^{mu s} ds = (e^{mu tau} - e^{lambda tau}) / (mu - lambda), by series
+// near resonance.
+Complex Convolution(Complex lambda, Complex mu, double tau, Complex e_lambda, Complex e_mu) {
+  const Complex d = (mu - lambda) * tau;
+  if (std::norm(d) < 0.01) return tau * e_lambda * Phi1Series(d);
+  return (e_mu - e_lambda) / (mu - lambda);
 }
 
 }  // namespace
@@ -50,17 +59,42 @@ LinearResponse::LinearResponse(const Eigen::MatrixXd& mass, const Eigen::MatrixX
   a.bottomLeftCorner(n_, n_) = -mass_inverse_ * stiffness;
   a.bottomRightCorner(n_, n_) = -mass_inverse_ * damping;
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
-  lambda_ = solver.eigenvalues();
-  modes_ = solver.eigenvectors();
-  Eigen::FullPivLU<Eigen::MatrixXcd> lu(modes_);
+  const Eigen::VectorXcd all_lambda = solver.eigenvalues();
+  const Eigen::MatrixXcd all_modes = solver.eigenvectors();
+  Eigen::FullPivLU<Eigen::MatrixXcd> lu(all_modes);
   if (lu.rcond() < 1e-10) {
     throw UnsupportedError("the body's modes coincide (a critically damped or repeated mode), so the exact "
                            "solution cannot be diagonalised; change body.damping.ratio slightly");
   }
-  modes_inverse_ = lu.inverse();
+  const Eigen::MatrixXcd all_inverse = lu.inverse();
   Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * n_);
   b.tail(n_) = mass_inverse_ * direction;
-  forcing_modal_ = modes_inverse_ * b.cast<Complex>();
+  const Eigen::VectorXcd all_forcing = all_inverse * b.cast<Complex>();
+
+  // Keep one mode of each conjugate pair (Im > 0) and every real mode.
+  std::vector<int> kept;
+  for (int k = 0; k < 2 * n_; ++k) {
+    const double im = all_lambda[k].imag();
+    if (im > 1e-12 * std::abs(all_lambda[k])) kept.push_back(k);
+    else if (std::abs(im) <= 1e-12 * std::abs(all_lambda[k])) kept.push_back(k);
+  }
+  const int m = static_cast<int>(kept.size());
+  lambda_.resize(m);
+  weight_.resize(m);
+  modes_.resize(2 * n_, m);
+  modes_inverse_.resize(m, 2 * n_);
+  forcing_modal_.resize(m);
+  for (int j = 0; j < m; ++j) {
+    const int k = kept[j];
+    const bool real_mode = std::abs(all_lambda[k].imag()) <= 1e-12 * std::abs(all_lambda[k]);
+    lambda_[j] = real_mode ? Complex(all_lambda[k].real(), 0.0) : all_lambda[k];
+    weight_[j] = real_mode ? 1.0 : 2.0;
+    modes_.col(j) = all_modes.col(k);
+    modes_inverse_.row(j) = all_inverse.row(k);
+    forcing_modal_[j] = all_forcing[k];
+  }
+  modes_real_ = modes_.real() * weight_.asDiagonal();
+  modes_imag_ = modes_.imag() * weight_.asDiagonal();
 }
 
 LinearResponse::ComplexVector LinearResponse::ToModal(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
@@ -71,45 +105,69 @@ LinearResponse::ComplexVector LinearResponse::ToModal(const Eigen::VectorXd& u, 
 }
 
 void LinearResponse::ToPhysical(const ComplexVector& y, Eigen::VectorXd* u, Eigen::VectorXd* v) const {
-  const Eigen::VectorXcd z = modes_ * y;
-  *u = z.head(n_).real();
-  *v = z.tail(n_).real();
+  u->resize(n_);
+  v->resize(n_);
+  // z = sum_j w_j Re(V_j y_j), in real arithmetic.
+  const int m = mode_count();
+  for (int i = 0; i < 2 * n_; ++i) {
+    double sum = 0.0;
+    for (int j = 0; j < m; ++j) sum += modes_real_(i, j) * y[j].real() - modes_imag_(i, j) * y[j].imag();
+    if (i < n_) (*u)[i] = sum;
+    else (*v)[i - n_] = sum;
+  }
 }
 
-LinearResponse::ComplexVector LinearResponse::Rate(const ComplexVector& y, double f) const {
-  return lambda_.cwiseProduct(y) + forcing_modal_ * f;
-}
-
-Eigen::VectorXd LinearResponse::Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f) const {
-  return mass_inverse_ * (direction_ * f - damping_ * v - stiffness_ * u);
+void LinearResponse::Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f,
+                                  Eigen::VectorXd* acc) const {
+  acc->resize(n_);
+  // The loads on the stack for the usual few plates: this runs at every step.
+  std::array<double, 32> small;
+  std::vector<double> large(n_ > 32 ? n_ : 0);
+  double* load = n_ > 32 ? large.data() : small.data();
+  for (int k = 0; k < n_; ++k) {
+    double sum = direction_[k] * f;
+    for (int l = 0; l < n_; ++l) sum -= damping_(k, l) * v[l] + stiffness_(k, l) * u[l];
+    load[k] = sum;
+  }
+  for (int i = 0; i < n_; ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < n_; ++k) sum += mass_inverse_(i, k) * load[k];
+    (*acc)[i] = sum;
+  }
 }
 
 Eigen::RowVectorXcd LinearResponse::ModalRow(const Eigen::RowVectorXd& physical) const {
-  return physical.cast<Complex>() * modes_;
+  Eigen::RowVectorXcd row = physical.cast<Complex>() * modes_;
+  for (int j = 0; j < row.size(); ++j) row[j] *= weight_[j];
+  return row;
 }
 
 double LinearResponse::Project(const Eigen::RowVectorXcd& row, const ComplexVector& y) const {
-  return row.transpose().cwiseProduct(y).sum().real();  // sum_k row_k y_k, no conjugation
+  double sum = 0.0;
+  for (int j = 0; j < row.size(); ++j) sum += (row[j] * y[j]).real();
+  return sum;
 }
 
 double LinearResponse::ProjectRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f) const {
-  Complex sum = 0.0;
-  for (int k = 0; k < 2 * n_; ++k) sum += row[k] * (lambda_[k] * y[k] + forcing_modal_[k] * f);
-  return sum.real();
+  double sum = 0.0;
+  for (int j = 0; j < row.size(); ++j) sum += (row[j] * (lambda_[j] * y[j] + forcing_modal_[j] * f)).real();
+  return sum;
 }
 
 double LinearResponse::ProjectSecondRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f,
                                          double f_rate) const {
-  Complex sum = 0.0;
-  for (int k = 0; k < 2 * n_; ++k) {
-    const Complex rate = lambda_[k] * y[k] + forcing_modal_[k] * f;
-    sum += row[k] * (lambda_[k] * rate + forcing_modal_[k] * f_rate);
+  double sum = 0.0;
+  for (int j = 0; j < row.size(); ++j) {
+    const Complex rate = lambda_[j] * y[j] + forcing_modal_[j] * f;
+    sum += (row[j] * (lambda_[j] * rate + forcing_modal_[j] * f_rate)).real();
   }
-  return sum.real();
+  return sum;
 }
 
 bool LinearResponse::StepCoefficients::matches(double tau_in, const StepForcing& forcing) const {
-  if (tau_in != tau || forcing.term_count != omega_count) return false;
+  // Steps of one nominal length differ in their last bits (k h - (k-1) h at t = 30 s is off by
+  // ~4e-15 s): within 1e-10 relative (1e-13 s for a 1 ms step) it is the same step.
+  if (std::abs(tau_in - tau) > 1e-10 * tau || forcing.term_count != omega_count) return false;
   for (int j = 0; j < omega_count; ++j) {
     if (forcing.terms[j].omega != omegas[j]) return false;
   }
@@ -118,32 +176,38 @@ bool LinearResponse::StepCoefficients::matches(double tau_in, const StepForcing&
 
 LinearResponse::StepCoefficients LinearResponse::Coefficients(double tau, const StepForcing& forcing) const {
   StepCoefficients c;
-  c.tau = tau;
-  c.omega_count = forcing.term_count;
-  const int m = 2 * n_;
-  c.decay.resize(m);
-  c.line0.resize(m);
-  c.line1.resize(m);
-  for (int j = 0; j < c.omega_count; ++j) {
-    c.omegas[j] = forcing.terms[j].omega;
-    c.plus[j].resize(m);
-    c.minus[j].resize(m);
+  ComputeCoefficients(tau, forcing, &c);
+  return c;
+}
+
+void LinearResponse::ComputeCoefficients(double tau, const StepForcing& forcing, StepCoefficients* c) const {
+  c->tau = tau;
+  c->omega_count = forcing.term_count;
+  const int m = mode_count();
+  c->decay.resize(m);
+  c->line0.resize(m);
+  c->line1.resize(m);
+  std::array<Complex, 3> e_plus;
+  for (int j = 0; j < c->omega_count; ++j) {
+    c->omegas[j] = forcing.terms[j].omega;
+    c->plus[j].resize(m);
+    c->minus[j].resize(m);
+    e_plus[j] = Complex(std::cos(c->omegas[j] * tau), std::sin(c->omegas[j] * tau));
   }
   for (int k = 0; k < m; ++k) {
     const Complex z = lambda_[k] * tau;
+    const Complex e = std::exp(z);
     Complex phi1, phi2;
-    Phi12(z, &phi1, &phi2);
-    c.decay[k] = std::exp(z);
-    c.line0[k] = tau * phi1;
-    c.line1[k] = tau * tau * phi2;
-    // int_0^tau e^{lambda (tau - s)} e^{mu s} ds = tau e^{lambda tau} phi1((mu - lambda) tau).
-    for (int j = 0; j < c.omega_count; ++j) {
-      const Complex i_omega(0.0, c.omegas[j]);
-      c.plus[j][k] = tau * c.decay[k] * Phi1((i_omega - lambda_[k]) * tau);
-      c.minus[j][k] = tau * c.decay[k] * Phi1((-i_omega - lambda_[k]) * tau);
+    Phi12(z, e, &phi1, &phi2);
+    c->decay[k] = e;
+    c->line0[k] = tau * phi1;
+    c->line1[k] = tau * tau * phi2;
+    for (int j = 0; j < c->omega_count; ++j) {
+      const Complex i_omega(0.0, c->omegas[j]);
+      c->plus[j][k] = Convolution(lambda_[k], i_omega, tau, e, e_plus[j]);
+      c->minus[j][k] = Convolution(lambda_[k], -i_omega, tau, e, std::conj(e_plus[j]));
     }
   }
-  return c;
 }
 
 void LinearResponse::Advance(ComplexVector* y, const StepCoefficients& c, const StepForcing& f) const {
@@ -152,10 +216,10 @@ void LinearResponse::Advance(ComplexVector* y, const StepCoefficients& c, const 
   std::array<Complex, 3> minus_weight;
   for (int j = 0; j < f.term_count; ++j) {
     const Complex e(std::cos(f.terms[j].phase), std::sin(f.terms[j].phase));
-    plus_weight[j] = f.terms[j].amplitude * e / Complex(0.0, 2.0);
-    minus_weight[j] = -f.terms[j].amplitude * std::conj(e) / Complex(0.0, 2.0);
+    plus_weight[j] = Complex(0.0, -0.5 * f.terms[j].amplitude) * e;
+    minus_weight[j] = Complex(0.0, 0.5 * f.terms[j].amplitude) * std::conj(e);
   }
-  for (int k = 0; k < 2 * n_; ++k) {
+  for (int k = 0; k < mode_count(); ++k) {
     Complex forced = f.offset * c.line0[k] + f.slope * c.line1[k];
     for (int j = 0; j < f.term_count; ++j) forced += plus_weight[j] * c.plus[j][k] + minus_weight[j] * c.minus[j][k];
     (*y)[k] = c.decay[k] * (*y)[k] + forcing_modal_[k] * forced;

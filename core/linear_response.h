@@ -3,6 +3,8 @@
 // step on which f is a line plus sinusoids: the first-order system z = [u; u'] is diagonalised once
 // (complex modes, any damping), and each modal coordinate is advanced in closed form. Evaluating the
 // state at any time inside a step is as exact as at its end, which is what event location needs.
+// Of each pair of complex-conjugate modes only one is carried (the other is its conjugate), so a
+// "modal state" has one entry per kept mode and physical quantities are real parts with weight 2.
 
 #include <Eigen/Dense>
 
@@ -32,24 +34,22 @@ class LinearResponse {
   LinearResponse(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& damping, const Eigen::MatrixXd& stiffness,
                  const Eigen::VectorXd& direction);
 
-  int size() const { return n_; }
+  int size() const { return n_; }          // degrees of freedom
+  int mode_count() const { return static_cast<int>(lambda_.size()); }  // kept modes
   ComplexVector ToModal(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const;
+  // Writes u and v (resized to n) without allocating when they already have that size.
   void ToPhysical(const ComplexVector& y, Eigen::VectorXd* u, Eigen::VectorXd* v) const;
-  // d/dt of the modal state for forcing value f.
-  ComplexVector Rate(const ComplexVector& y, double f) const;
-  // u'' at a physical state for forcing value f.
-  Eigen::VectorXd Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f) const;
+  // u'' at a physical state for forcing value f, into `acc`.
+  void Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f, Eigen::VectorXd* acc) const;
 
-  // Row vectors r with a scalar quantity q = Re(r . y) of the state: `physical` holds the weights of
-  // [u; u'] (q = w_u . u + w_v . u').
+  // A scalar q = w_u . u + w_v . u' of the state as a modal row: q = Project(row, y).
   Eigen::RowVectorXcd ModalRow(const Eigen::RowVectorXd& physical) const;
-  // Re(row . y) and its time derivative Re(row . Rate(y, f)), fused.
   double Project(const Eigen::RowVectorXcd& row, const ComplexVector& y) const;
+  // Its first and second time derivatives for forcing value f (and rate f_rate).
   double ProjectRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f) const;
-  // The second time derivative, for forcing value f and its rate f_rate.
   double ProjectSecondRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate) const;
 
-  // What a step of length tau needs, for the forcing's sinusoid frequencies `omegas`.
+  // What a step of length tau needs, for the forcing's sinusoid frequencies.
   struct StepCoefficients {
     double tau = -1.0;
     std::array<double, 3> omegas{};
@@ -62,14 +62,18 @@ class LinearResponse {
     bool matches(double tau_in, const StepForcing& forcing) const;
   };
   StepCoefficients Coefficients(double tau, const StepForcing& forcing) const;
+  // Into `c`, reusing its storage.
+  void ComputeCoefficients(double tau, const StepForcing& forcing, StepCoefficients* c) const;
   void Advance(ComplexVector* y, const StepCoefficients& coefficients, const StepForcing& forcing) const;
 
  private:
   int n_ = 0;
-  Eigen::VectorXcd lambda_;
-  Eigen::MatrixXcd modes_;          // columns: eigenvectors of the first-order system (2n x 2n)
-  Eigen::MatrixXcd modes_inverse_;
-  Eigen::VectorXcd forcing_modal_;  // modes^-1 [0; mass^-1 direction]
+  Eigen::VectorXcd lambda_;         // kept eigenvalues
+  Eigen::VectorXd weight_;          // 2 for a complex pair, 1 for a real mode
+  Eigen::MatrixXcd modes_;          // kept eigenvectors as columns (2n x kept)
+  Eigen::MatrixXd modes_real_, modes_imag_;  // weight times their real and imaginary parts
+  Eigen::MatrixXcd modes_inverse_;  // the matching rows of the inverse (kept x 2n)
+  Eigen::VectorXcd forcing_modal_;  // kept rows of modes^-1 [0; mass^-1 direction]
   Eigen::MatrixXd mass_inverse_;
   Eigen::MatrixXd damping_;
   Eigen::MatrixXd stiffness_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #include "core/error.h"
@@ -39,6 +40,10 @@ class Solver {
     double sv = 0.0;  // m/s
     bool left = false;  // at a breakpoint of the table, reached from the left (one-sided a_g, jerk)
     Side side() const { return left ? Side::kLeft : Side::kRight; }
+    // Stick: F_req and its rate; slip: s''. Computed once per state (the switch tests, the energy
+    // terms and the rows all ask for them).
+    mutable bool derived = false;
+    mutable double required = 0.0, required_rate = 0.0, sliding_acc = 0.0;
   };
   // Everything at a state that the energy terms, events and rows need.
   struct Look {
@@ -50,15 +55,23 @@ class Solver {
     double damping_power = 0.0, damping_power_rate = 0.0;  // W, W/s
     double input_power = 0.0, input_power_rate = 0.0;      // W, W/s
   };
+  // The table at one time, evaluated once (each step asks for it several times).
+  struct TableSample {
+    double t = -1.0;
+    Side side = Side::kRight;
+    double a = 0.0, v = 0.0, u = 0.0, jerk = 0.0;
+  };
 
   const LinearResponse& response() const { return phase_ == Phase::kStick ? *stick_ : *slip_; }
-  const Eigen::RowVectorXcd& shear_row() const { return phase_ == Phase::kStick ? stick_shear_ : slip_shear_; }
+  const TableSample& TableAt(double t, Side side) const;
+  double NextBreakpoint(double t) const;
   StepForcing Forcing(double t) const;
-  State Propagate(const State& from, double t) const;
+  void Propagate(const State& from, double t, State* to) const;
+  void Derive(const State& state) const;
   double RequiredFriction(const State& state) const;                // N, stick
   double RequiredFrictionRate(const State& state) const;            // N/s, stick
   double SlidingAcceleration(const State& state) const;            // m/s^2, slip
-  Look Inspect(const State& state) const;
+  void Inspect(const State& state, Look* look) const;
   // First time in (from.t, to.t] where the phase ends, or nullopt.
   std::optional<double> FindSwitch(const State& from, const State& to);
   double Locate(const State& from, double lo, double hi, int branch);
@@ -79,18 +92,25 @@ class Solver {
   int n_ = 0;
   double m0_ = 0.0, mt_ = 0.0, gx_ = 0.0, normal_ = 0.0, mu_stick_ = 0.0;
   Eigen::VectorXd m_;  // plate masses
+  Eigen::RowVectorXd stiffness_sum_, damping_sum_;  // 1^T K and 1^T C: the shear V = 1^T(K u + C u')
+  Eigen::RowVectorXd moment_row_;                   // h^T K: overturning moment of the elastic forces
 
   std::optional<LinearResponse> stick_, slip_;
-  Eigen::RowVectorXcd stick_shear_, slip_shear_, slip_mass_u_, slip_mass_v_;
-  mutable LinearResponse::StepCoefficients cached_;
+  Eigen::RowVectorXcd stick_shear_, slip_mass_u_, slip_mass_v_;
+  // Coefficients of the regular step, per phase (events in between leave them valid), and of the
+  // last odd-length step.
+  mutable LinearResponse::StepCoefficients cached_stick_, cached_slip_, scratch_coefficients_;
+  mutable std::array<TableSample, 4> table_memo_;
+  mutable double breakpoint_from_ = -1.0, breakpoint_ = 0.0;
+  mutable int table_memo_next_ = 0;
 
   Phase phase_ = Phase::kStick;
   int direction_ = 0;       // sign of s' in slip
   double slip_force_ = 0;   // N, Coulomb slip friction
   bool use_integrator_ = false;
   std::optional<SlipIntegrator> integrator_;
-  State state_;
-  Look look_;
+  State state_, trial_, probe_, switch_state_;
+  Look look_, next_look_;
   double energy_input_ = 0.0, energy_damping_ = 0.0, energy_friction_ = 0.0;
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0, initial_potential_position_ = 0.0;
   SolverStats stats_;
@@ -117,18 +137,49 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     stick_.emplace(mass, c, k, -m_);
     slip_.emplace(mass - m_ * m_.transpose() / mt_, c, k, -m_ / mt_);
     const Eigen::RowVectorXd ones = Eigen::RowVectorXd::Ones(n_);
+    stiffness_sum_ = ones * k;
+    damping_sum_ = ones * c;
+    moment_row_ = problem.body.heights.transpose() * k;
     Eigen::RowVectorXd shear(2 * n_);
-    shear << ones * k, ones * c;
+    shear << stiffness_sum_, damping_sum_;
     stick_shear_ = stick_->ModalRow(shear);
-    slip_shear_ = slip_->ModalRow(shear);
     Eigen::RowVectorXd mass_u = Eigen::RowVectorXd::Zero(2 * n_);
     Eigen::RowVectorXd mass_v = Eigen::RowVectorXd::Zero(2 * n_);
     mass_u.head(n_) = m_.transpose();
     mass_v.tail(n_) = m_.transpose();
     slip_mass_u_ = slip_->ModalRow(mass_u);
     slip_mass_v_ = slip_->ModalRow(mass_v);
+    for (Look* look : {&look_, &next_look_}) {
+      look->u.setZero(n_);
+      look->v.setZero(n_);
+      look->acc.setZero(n_);
+    }
   }
   row_.resize(layout_.count);
+}
+
+const Solver::TableSample& Solver::TableAt(double t, Side side) const {
+  for (const auto& sample : table_memo_) {
+    if (sample.t == t && sample.side == side) return sample;
+  }
+  TableSample& sample = table_memo_[table_memo_next_];
+  table_memo_next_ = (table_memo_next_ + 1) % static_cast<int>(table_memo_.size());
+  sample.t = t;
+  sample.side = side;
+  const MotionSample m = table_.Evaluate(t, side);
+  sample.a = m.acceleration;
+  sample.v = m.velocity;
+  sample.u = m.displacement;
+  sample.jerk = m.jerk;
+  return sample;
+}
+
+double Solver::NextBreakpoint(double t) const {
+  if (t != breakpoint_from_) {
+    breakpoint_from_ = t;
+    breakpoint_ = table_.next_breakpoint(t);
+  }
+  return breakpoint_;
 }
 
 StepForcing Solver::Forcing(double t) const {
@@ -140,20 +191,22 @@ StepForcing Solver::Forcing(double t) const {
   return TableForcing(*segmented_, t, -gx_);  // stick: f = a_g - g_x
 }
 
-Solver::State Solver::Propagate(const State& from, double t) const {
-  State to = from;
-  to.t = t;
-  to.left = t > from.t && t == table_.next_breakpoint(from.t);
+void Solver::Propagate(const State& from, double t, State* to) const {
+  *to = from;
+  to->t = t;
+  to->derived = false;
+  to->left = t > from.t && t == NextBreakpoint(from.t);
   const double tau = t - from.t;
   if (n_ > 0 && tau > 0.0) {
     const StepForcing forcing = Forcing(from.t);
-    if (cached_.matches(tau, forcing)) {
-      response().Advance(&to.y, cached_, forcing);
+    auto& cached = phase_ == Phase::kStick ? cached_stick_ : cached_slip_;
+    if (cached.matches(tau, forcing)) {
+      response().Advance(&to->y, cached, forcing);
     } else {
-      const auto coefficients = response().Coefficients(tau, forcing);
-      response().Advance(&to.y, coefficients, forcing);
-      // Keep the regular step's coefficients: most steps have the same length.
-      if (tau > 0.5 * stats_.internal_step) cached_ = coefficients;
+      const bool regular = std::abs(tau - stats_.internal_step) <= 1e-10 * tau;
+      auto& coefficients = regular ? cached : scratch_coefficients_;
+      response().ComputeCoefficients(tau, forcing, &coefficients);
+      response().Advance(&to->y, coefficients, forcing);
     }
   }
   if (phase_ == Phase::kSlip) {
@@ -163,58 +216,76 @@ Solver::State Solver::Propagate(const State& from, double t) const {
     if (n_ > 0) {
       const double mu_from = slip_->Project(slip_mass_u_, from.y);
       const double mv_from = slip_->Project(slip_mass_v_, from.y);
-      mu_change = slip_->Project(slip_mass_u_, to.y) - mu_from - mv_from * tau;
-      mv_change = slip_->Project(slip_mass_v_, to.y) - mv_from;
+      mu_change = slip_->Project(slip_mass_u_, to->y) - mu_from - mv_from * tau;
+      mv_change = slip_->Project(slip_mass_v_, to->y) - mv_from;
     }
-    const double vg_from = table_.velocity(from.t);
-    to.sv = from.sv + g_total * tau - mv_change / mt_ - (table_.velocity(t) - vg_from);
-    to.s = from.s + from.sv * tau + 0.5 * g_total * tau * tau - mu_change / mt_ -
-           (table_.displacement(t) - table_.displacement(from.t) - vg_from * tau);
+    const TableSample& start = TableAt(from.t, from.side());
+    const double vg_from = start.v, ug_from = start.u;
+    const TableSample& end = TableAt(t, to->side());
+    to->sv = from.sv + g_total * tau - mv_change / mt_ - (end.v - vg_from);
+    to->s = from.s + from.sv * tau + 0.5 * g_total * tau * tau - mu_change / mt_ - (end.u - ug_from - vg_from * tau);
   }
-  return to;
+}
+
+void Solver::Derive(const State& state) const {
+  if (state.derived) return;
+  state.derived = true;
+  const TableSample& table = TableAt(state.t, state.side());
+  if (phase_ == Phase::kStick) {
+    const double shear = n_ > 0 ? stick_->Project(stick_shear_, state.y) : 0.0;
+    const double shear_rate = n_ > 0 ? stick_->ProjectRate(stick_shear_, state.y, table.a - gx_) : 0.0;
+    state.required = m0_ * table.a - shear - m0_ * gx_;
+    state.required_rate = m0_ * table.jerk - shear_rate;
+    state.sliding_acc = 0.0;
+  } else {
+    const double mass_acc = n_ > 0 ? slip_->ProjectRate(slip_mass_v_, state.y, slip_force_) : 0.0;
+    state.sliding_acc = (slip_force_ + mt_ * gx_ - mass_acc) / mt_ - table.a;
+  }
 }
 
 double Solver::RequiredFriction(const State& state) const {
-  const double shear = n_ > 0 ? stick_->Project(stick_shear_, state.y) : 0.0;
-  return m0_ * table_.acceleration(state.t, state.side()) - shear - m0_ * gx_;
+  Derive(state);
+  return state.required;
 }
 
 double Solver::RequiredFrictionRate(const State& state) const {
-  const double shear_rate =
-      n_ > 0 ? stick_->ProjectRate(stick_shear_, state.y, table_.acceleration(state.t, state.side()) - gx_) : 0.0;
-  return m0_ * table_.jerk(state.t, state.side()) - shear_rate;
+  Derive(state);
+  return state.required_rate;
 }
 
 double Solver::SlidingAcceleration(const State& state) const {
-  const double mass_acc = n_ > 0 ? slip_->ProjectRate(slip_mass_v_, state.y, slip_force_) : 0.0;
-  return (slip_force_ + mt_ * gx_ - mass_acc) / mt_ - table_.acceleration(state.t, state.side());
+  Derive(state);
+  return state.sliding_acc;
 }
 
-Solver::Look Solver::Inspect(const State& state) const {
-  Look look;
-  const double a_g = table_.acceleration(state.t, state.side());
-  const double v_g = table_.velocity(state.t);
+void Solver::Inspect(const State& state, Look* look) const {
+  const TableSample& table = TableAt(state.t, state.side());
   if (n_ > 0) {
-    response().ToPhysical(state.y, &look.u, &look.v);
-    const double f = phase_ == Phase::kStick ? a_g - gx_ : slip_force_;
-    look.acc = response().Acceleration(look.u, look.v, f);
+    response().ToPhysical(state.y, &look->u, &look->v);
+    const double f = phase_ == Phase::kStick ? table.a - gx_ : slip_force_;
+    response().Acceleration(look->u, look->v, f, &look->acc);
+    look->shear = stiffness_sum_.dot(look->u) + damping_sum_.dot(look->v);
     const Eigen::MatrixXd& c = problem_.body.damping;
-    look.shear = (problem_.body.stiffness * look.u + c * look.v).sum();
-    const Eigen::VectorXd cv = c * look.v;
-    look.damping_power = look.v.dot(cv);
-    look.damping_power_rate = 2.0 * look.acc.dot(cv);
+    double power = 0.0, power_rate = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      double cv = 0.0;
+      for (int k = 0; k < n_; ++k) cv += c(i, k) * look->v[k];
+      power += look->v[i] * cv;
+      power_rate += 2.0 * look->acc[i] * cv;
+    }
+    look->damping_power = power;
+    look->damping_power_rate = power_rate;
   }
   if (phase_ == Phase::kStick) {
-    look.friction = RequiredFriction(state);
-    look.friction_rate = RequiredFrictionRate(state);
-    look.sliding_acc = 0.0;
-    look.input_power = look.friction * v_g;
-    look.input_power_rate = look.friction_rate * v_g + look.friction * a_g;
+    look->friction = RequiredFriction(state);
+    look->friction_rate = RequiredFrictionRate(state);
+    look->sliding_acc = 0.0;
+    look->input_power = look->friction * table.v;
+    look->input_power_rate = look->friction_rate * table.v + look->friction * table.a;
   } else {
-    look.friction = slip_force_;
-    look.sliding_acc = SlidingAcceleration(state);
+    look->friction = slip_force_;
+    look->sliding_acc = SlidingAcceleration(state);
   }
-  return look;
 }
 
 void Solver::CheckFinite(const State& state) const {
@@ -245,17 +316,19 @@ double Solver::Locate(const State& from, double lo, double hi, int branch) {
   double t = hi;
   for (int iteration = 0; iteration < 200; ++iteration) {
     ++stats_.event_iterations;
-    const State trial = Propagate(from, t);
+    Propagate(from, t, &probe_);
     double rate = 0.0;
-    const double value = SwitchFunction(trial, branch, &rate);
+    const double value = SwitchFunction(probe_, branch, &rate);
     const bool after = branch == 0 ? value <= 0.0 : value > 0.0;
     if (after) hi = t;
     else lo = t;
     if (hi - lo <= settings_.event_time_tolerance) break;
     double next = rate != 0.0 ? t - value / rate : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    // Newton that barely moves the far end: bisect instead so the bracket shrinks.
-    if (std::abs(next - t) < 0.25 * settings_.event_time_tolerance) next = after ? t - 0.5 * settings_.event_time_tolerance : t + 0.5 * settings_.event_time_tolerance;
+    // Newton that barely moves the far end: step just across so the bracket shrinks.
+    if (std::abs(next - t) < 0.25 * settings_.event_time_tolerance) {
+      next = after ? t - 0.5 * settings_.event_time_tolerance : t + 0.5 * settings_.event_time_tolerance;
+    }
     t = std::clamp(next, lo, hi);
   }
   return hi;  // the first time known to be past the switch
@@ -264,10 +337,12 @@ double Solver::Locate(const State& from, double lo, double hi, int branch) {
 std::optional<double> Solver::FindSwitch(const State& from, const State& to) {
   if (problem_.fixed_base) return std::nullopt;
   const double h = to.t - from.t;
-  std::vector<int> branches;
-  if (phase_ == Phase::kSlip) branches = {0};
-  else if (problem_.downslope_only) branches = {-1};
-  else branches = {+1, -1};
+  static constexpr int kSlipBranches[] = {0};
+  static constexpr int kDownslopeBranches[] = {-1};
+  static constexpr int kTwoWayBranches[] = {+1, -1};
+  std::span<const int> branches = phase_ == Phase::kSlip ? std::span<const int>(kSlipBranches)
+                                  : problem_.downslope_only ? std::span<const int>(kDownslopeBranches)
+                                                            : std::span<const int>(kTwoWayBranches);
   std::optional<double> earliest;
   for (int branch : branches) {
     double rate_from = 0.0, rate_to = 0.0;
@@ -292,10 +367,10 @@ std::optional<double> Solver::FindSwitch(const State& from, const State& to) {
           if (x <= 0.0 || x >= 1.0 || x * h < 1e-9) continue;
           const double p = a + x * (b + x * (q2 + x * q3));
           if (!is_after(p) && std::abs(p) > 1e-3 * (std::abs(a) + std::abs(c))) continue;
-          const State probe = Propagate(from, from.t + x * h);
+          Propagate(from, from.t + x * h, &probe_);
           double rate = 0.0;
-          if (is_after(SwitchFunction(probe, branch, &rate))) {
-            hi = probe.t;
+          if (is_after(SwitchFunction(probe_, branch, &rate))) {
+            hi = probe_.t;
             break;
           }
         }
@@ -309,26 +384,27 @@ std::optional<double> Solver::FindSwitch(const State& from, const State& to) {
 }
 
 void Solver::Commit(const State& to) {
-  const Look next = Inspect(to);
+  Inspect(to, &next_look_);
   const double h = to.t - state_.t;
   if (h > 0.0) {
-    energy_damping_ += HermiteIntegral(look_.damping_power, look_.damping_power_rate, next.damping_power,
-                                       next.damping_power_rate, h);
+    energy_damping_ += HermiteIntegral(look_.damping_power, look_.damping_power_rate, next_look_.damping_power,
+                                       next_look_.damping_power_rate, h);
     if (phase_ == Phase::kStick) {
-      energy_input_ += HermiteIntegral(look_.input_power, look_.input_power_rate, next.input_power,
-                                       next.input_power_rate, h);
+      energy_input_ += HermiteIntegral(look_.input_power, look_.input_power_rate, next_look_.input_power,
+                                       next_look_.input_power_rate, h);
     } else {
       // Constant friction: both works are exact.
-      energy_input_ += slip_force_ * (table_.displacement(to.t) - table_.displacement(state_.t));
+      energy_input_ += slip_force_ * (TableAt(to.t, to.side()).u - TableAt(state_.t, state_.side()).u);
       energy_friction_ += -slip_force_ * (to.s - state_.s);
     }
   }
   state_ = to;
-  look_ = next;
+  std::swap(look_, next_look_);
   if (state_.left) {
     // The integrals took the limit from the left; the next step starts from the right one.
     state_.left = false;
-    look_ = Inspect(state_);
+    state_.derived = false;
+    Inspect(state_, &look_);
   }
 }
 
@@ -338,17 +414,17 @@ void Solver::EnterPhase(Phase phase, int direction) {
     response().ToPhysical(state_.y, &u, &v);
     phase_ = phase;
     state_.y = response().ToModal(u, v);
-    cached_ = LinearResponse::StepCoefficients();
   }
   phase_ = phase;
   direction_ = direction;
+  state_.derived = false;
   if (phase == Phase::kSlip) {
     slip_force_ = -SlidingCoefficient(problem_.friction, 0.0) * normal_ * direction;
     result_->events.push_back({state_.t, EventKind::kSlipStart, direction});
   } else {
     state_.sv = 0.0;
   }
-  look_ = Inspect(state_);
+  Inspect(state_, &look_);
 }
 
 // At the start, or when a slip has just ended (s' = 0): stick if friction can hold, else slip.
@@ -380,12 +456,14 @@ void Solver::StepSlipIntegrator(double t_end) {
   state_.t = x.t;
   state_.s = x.s;
   state_.sv = outcome.stopped ? 0.0 : x.sv;
+  state_.left = false;
+  state_.derived = false;
   if (n_ > 0) state_.y = slip_->ToModal(x.u, x.v);
   energy_input_ = x.energy_input;
   energy_damping_ = x.energy_damping;
   energy_friction_ = x.energy_friction;
   slip_force_ = -SlidingCoefficient(problem_.friction, state_.sv) * normal_ * direction_;
-  look_ = Inspect(state_);
+  Inspect(state_, &look_);
   CheckFinite(state_);
   if (outcome.stopped) StartSlipOrStick(true);
 }
@@ -393,32 +471,34 @@ void Solver::StepSlipIntegrator(double t_end) {
 void Solver::AppendRow() {
   const State& s = state_;
   const Look& look = look_;
-  const double a_g = table_.acceleration(s.t), v_g = table_.velocity(s.t), u_g = table_.displacement(s.t);
-  const double base_acc = a_g + look.sliding_acc;
+  const TableSample& table = TableAt(s.t, s.side());
+  const double base_acc = table.a + look.sliding_acc;
   double* r = row_.data();
   r[layout_.time] = s.t;
-  r[layout_.table_acc] = a_g;
-  r[layout_.table_vel] = v_g;
-  r[layout_.table_disp] = u_g;
+  r[layout_.table_acc] = table.a;
+  r[layout_.table_vel] = table.v;
+  r[layout_.table_disp] = table.u;
   r[layout_.sliding_disp] = s.s;
   r[layout_.sliding_vel] = s.sv;
   r[layout_.base_acc] = base_acc;
-  double kinetic = 0.5 * m0_ * (v_g + s.sv) * (v_g + s.sv);
+  double kinetic = 0.5 * m0_ * (table.v + s.sv) * (table.v + s.sv);
   double strain = 0.0, moment = 0.0, mass_u = 0.0;
   for (int i = 0; i < n_; ++i) {
     r[layout_.plate_acc(i)] = base_acc + look.acc[i];
     r[layout_.plate_disp(i)] = look.u[i];
-    const double speed = v_g + s.sv + look.v[i];
+    const double speed = table.v + s.sv + look.v[i];
     kinetic += 0.5 * m_[i] * speed * speed;
     mass_u += m_[i] * look.u[i];
   }
   if (n_ > 0) {
-    const Eigen::VectorXd elastic = problem_.body.stiffness * look.u;
-    strain = 0.5 * look.u.dot(elastic);
-    moment = elastic.dot(problem_.body.heights);
+    const Eigen::MatrixXd& k = problem_.body.stiffness;
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j < n_; ++j) strain += 0.5 * look.u[i] * k(i, j) * look.u[j];
+    }
+    moment = moment_row_.dot(look.u);
   }
   // Work of gravity along the plane: g_x times the change of sum(m x) in the absolute frame.
-  const double potential_position = mt_ * (u_g + s.s) + mass_u;
+  const double potential_position = mt_ * (table.u + s.s) + mass_u;
   if (result_->rows() == 0) {
     initial_kinetic_ = kinetic;
     initial_strain_ = strain;
@@ -461,7 +541,7 @@ SolverStats Solver::Run() {
     integrator_.emplace(problem_, table_, settings_.tolerance);
   }
   phase_ = Phase::kStick;
-  look_ = Inspect(state_);
+  Inspect(state_, &look_);
   StartSlipOrStick(false);
   AppendRow();
 
@@ -478,22 +558,21 @@ SolverStats Solver::Run() {
         // Steps end at the table's breakpoints, so each sees one closed-form forcing and the
         // energy integrals never straddle a jump of acceleration or jerk.
         double t_next = t_step;
-        const double boundary = table_.next_breakpoint(state_.t);
+        const double boundary = NextBreakpoint(state_.t);
         if (boundary < t_next - 1e-12) t_next = boundary;
         else if (boundary <= t_next + 1e-12) t_next = boundary;  // land on it, not a hair off
-        const State trial = Propagate(state_, t_next);
+        Propagate(state_, t_next, &trial_);
         ++stats_.steps;
-        CheckFinite(trial);
-        const std::optional<double> switch_time = FindSwitch(state_, trial);
+        CheckFinite(trial_);
+        const std::optional<double> switch_time = FindSwitch(state_, trial_);
         if (!switch_time) {
-          Commit(trial);
+          Commit(trial_);
           continue;
         }
-        State at_switch = Propagate(state_, *switch_time);
-        if (phase_ == Phase::kSlip) at_switch.sv = 0.0;
-        Commit(at_switch);
-        if (phase_ == Phase::kSlip) StartSlipOrStick(true);
-        else StartSlipOrStick(false);
+        Propagate(state_, *switch_time, &switch_state_);
+        if (phase_ == Phase::kSlip) switch_state_.sv = 0.0;
+        Commit(switch_state_);
+        StartSlipOrStick(phase_ == Phase::kSlip);
       }
     }
     AppendRow();

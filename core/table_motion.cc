@@ -174,6 +174,31 @@ int TableMotion::segment_index(double t, Side side) const {
   return index;
 }
 
+MotionSample TableMotion::Evaluate(double t, Side side) const {
+  const int i = segment_index(t, side);
+  if (i < 0 || t > end_time()) return {0.0, velocity(t), displacement(t), 0.0};
+  // One sine and cosine per term serve all four quantities.
+  const MotionSegment& s = segments_[i];
+  const double tau = t - s.t_begin;
+  MotionSample out;
+  out.acceleration = s.acc_begin + s.acc_slope * tau;
+  out.jerk = s.acc_slope;
+  out.velocity = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau;
+  out.displacement = s.disp_begin + s.vel_begin * tau + 0.5 * s.acc_begin * tau * tau + s.acc_slope * tau * tau * tau / 6.0;
+  for (int j = 0; j < s.term_count; ++j) {
+    const Sinusoid& term = s.terms[j];
+    const double sin_now = std::sin(term.omega * t + term.phase), cos_now = std::cos(term.omega * t + term.phase);
+    const double begin_phase = term.omega * s.t_begin + term.phase;
+    const double sin_begin = std::sin(begin_phase), cos_begin = std::cos(begin_phase);
+    out.acceleration += term.amplitude * sin_now;
+    out.jerk += term.amplitude * term.omega * cos_now;
+    out.velocity -= term.amplitude / term.omega * (cos_now - cos_begin);
+    out.displacement += -term.amplitude / (term.omega * term.omega) * (sin_now - sin_begin) +
+                        term.amplitude / term.omega * cos_begin * tau;
+  }
+  return out;
+}
+
 double TableMotion::next_breakpoint(double t) const {
   const int index = segment_index(t);
   if (index < 0) return segments_.empty() ? INFINITY : segments_.front().t_begin;

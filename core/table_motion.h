@@ -32,6 +32,14 @@ struct MotionSegment {
 // Which limit to take at a breakpoint, where acceleration and jerk may jump.
 enum class Side { kRight, kLeft };
 
+// The table's state at one time.
+struct MotionSample {
+  double acceleration = 0.0;  // m/s^2
+  double velocity = 0.0;      // m/s
+  double displacement = 0.0;  // m
+  double jerk = 0.0;          // m/s^3
+};
+
 // The table's motion: anything that gives a, v, u and jerk at a time. The native solver needs
 // only this for a rigid block; a flexible body also needs the segments (TableMotion).
 // Acceleration and jerk may jump at breakpoints: there they take the limit from `side`.
@@ -44,6 +52,10 @@ class Motion {
   virtual double jerk(double t, Side side = Side::kRight) const = 0;          // m/s^3
   // The first time after t where acceleration or jerk may jump (infinity when none).
   virtual double next_breakpoint(double t) const = 0;
+  // All four at once (a motion may share work between them).
+  virtual MotionSample Evaluate(double t, Side side) const {
+    return {acceleration(t, side), velocity(t), displacement(t), jerk(t, side)};
+  }
 };
 
 class TableMotion : public Motion {
@@ -58,6 +70,7 @@ class TableMotion : public Motion {
   double displacement(double t) const override;
   double jerk(double t, Side side = Side::kRight) const override;
   double next_breakpoint(double t) const override;
+  MotionSample Evaluate(double t, Side side) const override;
 
   const std::vector<MotionSegment>& segments() const { return segments_; }
   // Index of the segment holding t (the last one for t at or past its end; -1 before the start).
