@@ -14,6 +14,8 @@ add_library(slidelab_core
   sliding_solver.cc
   slip_integrator.cc
   summary.cc
+  analytic/rigid_block.cc
+  analytic/harmonic_response.cc
   table_motion.cc
   yaml_reader.cc
 )

@@ -1,1 +1,2 @@
-
+slidelab_add_test(native_closed_form_test native_closed_form_test.cc)
+slidelab_add_test(native_invariants_test native_invariants_test.cc)
