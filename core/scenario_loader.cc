@@ -46,7 +46,8 @@ void ApplyOverride(YAML::Node root, const Override& override_value) {
           throw InputError("--set " + override_value.path + ": only a single value can be set (it is a " +
                            std::string(item.IsMap() ? "mapping" : "list") + ")");
         }
-        node[std::stoul(part)] = override_value.value;
+        // A fresh node, so a rule it breaks is reported as coming from --set, not from the file.
+        node[std::stoul(part)] = YAML::Node(override_value.value);
         return;
       }
       node.reset(item);
@@ -61,7 +62,7 @@ void ApplyOverride(YAML::Node root, const Override& override_value) {
         throw InputError("--set " + override_value.path + ": only a single value can be set (it is a " +
                          std::string(existing.IsMap() ? "mapping" : "list") + ")");
       }
-      node[part] = override_value.value;
+      node[part] = YAML::Node(override_value.value);
       return;
     }
     YAML::Node next = node[part];

@@ -1,1 +1,4 @@
 slidelab_add_test(table_motion_test table_motion_test.cc)
+slidelab_add_test(scenario_loader_test scenario_loader_test.cc)
+slidelab_add_test(record_reader_test record_reader_test.cc)
+slidelab_add_test(body_model_test body_model_test.cc)
