@@ -2,6 +2,9 @@
 // coupled engine at 1 ms output, and the rigid-block kernel over a 2,000-sample record.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "core/rigid_block_kernel.h"
 #include "core/scenario_loader.h"
 #include "engines/engine_registry.h"
 
@@ -32,6 +35,24 @@ BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.ya
 BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Engine, decoupled_free_study, "decoupled", "botero_romo_free.yaml")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Engine, newmark_free_study, "newmark", "botero_romo_free.yaml")->Unit(benchmark::kMillisecond);
+
+// Newmark's kernel over the first 2,000 samples of Loma Prieta LGP-000 (dt 0.005 s), ky = 0.1 g, two-way.
+void BM_RigidBlockKernel2000(benchmark::State& state) {
+  const std::string text = std::string("name: r\nbody: {kind: rigid, base: {mass: 1, size: [1, 1, 1]}}\n") +
+                           "interface: {condition: free, friction: {static: 0.1}}\n"
+                           "excitation: {kind: record, format: column, units: g, dt: 0.005, duration: 9.995, file: " +
+                           SLIDELAB_SHARED_DIR + "/records/LomaPrieta1989_LGP-000}\n";
+  const Scenario s = LoadScenarioFromText(text, "bench.yaml", ".");
+  const auto& acc = s.excitation.record.acceleration;
+  const RigidBlockParameters block{0.0, 0.1 * kStandardGravity, 0.1 * kStandardGravity, false};
+  for (auto _ : state) {
+    RigidBlockSummary summary = SlideRigidBlock(acc, 0.005, block);
+    benchmark::DoNotOptimize(summary);
+  }
+  state.counters["samples"] = static_cast<double>(acc.size());
+  state.counters["slides_mm"] = 1e3 * SlideRigidBlock(acc, 0.005, block).permanent;
+}
+BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace slidelab

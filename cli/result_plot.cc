@@ -15,6 +15,17 @@ namespace {
 
 bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
+// gnuplot's enhanced text reads '_' as a subscript.
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~') out += "\\";
+    if (c == '\'') out += "''";
+    else out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 void PlotResult(const Result& result, const std::string& png_path) {
@@ -51,7 +62,7 @@ void PlotResult(const Result& result, const std::string& png_path) {
         "plot '{data}' using 1:3 with lines lw 1 lc rgb '#7f7f7f' title 'table', "
         "'{data}' using 1:4 with lines lw 1.2 lc rgb '#2ca02c' title 'base'{plate}\n"
         "unset multiplot\n",
-        fmt::arg("out", temporary), fmt::arg("name", result.scenario.name), fmt::arg("engine", result.engine),
+        fmt::arg("out", temporary), fmt::arg("name", Escape(result.scenario.name)), fmt::arg("engine", Escape(result.engine)),
         fmt::arg("data", data_path), fmt::arg("plate", plate_plot));
     std::FILE* gnuplot = popen("gnuplot 2>&1", "w");
     if (!gnuplot) throw std::runtime_error("gnuplot cannot be started");

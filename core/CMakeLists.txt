@@ -5,6 +5,7 @@ add_library(slidelab_core
   body_model.cc
   linear_response.cc
   record_reader.cc
+  rigid_block_kernel.cc
   result.cc
   result_writer.cc
   scenario.cc
