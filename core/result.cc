@@ -73,7 +73,7 @@ const std::vector<double>& Result::column(const std::string& name) const {
 }
 
 void Result::AppendRow(const double* values) {
-  for (std::size_t c = 0; c < columns.size(); ++c) columns[c].push_back(values[c]);
+  for (std::size_t c = 0; c < columns.size(); ++c) columns[c].emplace_back(values[c]);
 }
 
 void Result::Reserve(std::size_t rows) {

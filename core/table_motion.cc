@@ -107,28 +107,36 @@ double TableMotion::SegmentJerk(const MotionSegment& s, double t) {
 
 double TableMotion::SegmentVelocity(const MotionSegment& s, double t) {
   const double tau = t - s.t_begin;
-  double v = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau;
+  double v = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau + s.terms_vel_offset;
   for (int j = 0; j < s.term_count; ++j) {
     const Sinusoid& term = s.terms[j];
-    v -= term.amplitude / term.omega *
-         (std::cos(term.omega * t + term.phase) - std::cos(term.omega * s.t_begin + term.phase));
+    v -= term.amplitude / term.omega * std::cos(term.omega * t + term.phase);
   }
   return v;
 }
 
 double TableMotion::SegmentDisplacement(const MotionSegment& s, double t) {
   const double tau = t - s.t_begin;
-  double u = s.disp_begin + s.vel_begin * tau + 0.5 * s.acc_begin * tau * tau + s.acc_slope * tau * tau * tau / 6.0;
+  double u = s.disp_begin + (s.vel_begin + s.terms_vel_offset) * tau + 0.5 * s.acc_begin * tau * tau +
+             s.acc_slope * tau * tau * tau / 6.0 + s.terms_disp_offset;
   for (int j = 0; j < s.term_count; ++j) {
     const Sinusoid& term = s.terms[j];
-    const double begin_phase = term.omega * s.t_begin + term.phase;
-    u += -term.amplitude / (term.omega * term.omega) * (std::sin(term.omega * t + term.phase) - std::sin(begin_phase)) +
-         term.amplitude / term.omega * std::cos(begin_phase) * tau;
+    u -= term.amplitude / (term.omega * term.omega) * std::sin(term.omega * t + term.phase);
   }
   return u;
 }
 
 TableMotion::TableMotion(std::vector<MotionSegment> segments) : segments_(std::move(segments)) {
+  for (auto& segment : segments_) {
+    segment.terms_vel_offset = 0.0;
+    segment.terms_disp_offset = 0.0;
+    for (int j = 0; j < segment.term_count; ++j) {
+      const Sinusoid& term = segment.terms[j];
+      const double begin_phase = term.omega * segment.t_begin + term.phase;
+      segment.terms_vel_offset += term.amplitude / term.omega * std::cos(begin_phase);
+      segment.terms_disp_offset += term.amplitude / (term.omega * term.omega) * std::sin(begin_phase);
+    }
+  }
   for (std::size_t i = 1; i < segments_.size(); ++i) {
     const MotionSegment& previous = segments_[i - 1];
     segments_[i].vel_begin = SegmentVelocity(previous, previous.t_end);
@@ -183,18 +191,16 @@ MotionSample TableMotion::Evaluate(double t, Side side) const {
   MotionSample out;
   out.acceleration = s.acc_begin + s.acc_slope * tau;
   out.jerk = s.acc_slope;
-  out.velocity = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau;
-  out.displacement = s.disp_begin + s.vel_begin * tau + 0.5 * s.acc_begin * tau * tau + s.acc_slope * tau * tau * tau / 6.0;
+  out.velocity = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau + s.terms_vel_offset;
+  out.displacement = s.disp_begin + (s.vel_begin + s.terms_vel_offset) * tau + 0.5 * s.acc_begin * tau * tau +
+                     s.acc_slope * tau * tau * tau / 6.0 + s.terms_disp_offset;
   for (int j = 0; j < s.term_count; ++j) {
     const Sinusoid& term = s.terms[j];
     const double sin_now = std::sin(term.omega * t + term.phase), cos_now = std::cos(term.omega * t + term.phase);
-    const double begin_phase = term.omega * s.t_begin + term.phase;
-    const double sin_begin = std::sin(begin_phase), cos_begin = std::cos(begin_phase);
     out.acceleration += term.amplitude * sin_now;
     out.jerk += term.amplitude * term.omega * cos_now;
-    out.velocity -= term.amplitude / term.omega * (cos_now - cos_begin);
-    out.displacement += -term.amplitude / (term.omega * term.omega) * (sin_now - sin_begin) +
-                        term.amplitude / term.omega * cos_begin * tau;
+    out.velocity -= term.amplitude / term.omega * cos_now;
+    out.displacement -= term.amplitude / (term.omega * term.omega) * sin_now;
   }
   return out;
 }

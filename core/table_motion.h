@@ -27,6 +27,10 @@ struct MotionSegment {
   int term_count = 0;
   double vel_begin = 0.0;   // m/s, table velocity at t_begin
   double disp_begin = 0.0;  // m, table displacement at t_begin
+  // The sinusoids' integration constants, sum A/w cos(w t_begin + p) and sum A/w^2 sin(w t_begin + p),
+  // kept so an evaluation costs one sine and one cosine per term (set by TableMotion).
+  double terms_vel_offset = 0.0;   // m/s
+  double terms_disp_offset = 0.0;  // m
 };
 
 // Which limit to take at a breakpoint, where acceleration and jerk may jump.

@@ -15,9 +15,13 @@ Result Engine::Run(const Scenario& scenario) const {
   const auto start = std::chrono::steady_clock::now();
   Result result = DoRun(scenario);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // The last guard before any file: no non-finite value reaches an output.
+  // The last guard before any file: no non-finite value reaches an output. A column's sum is finite
+  // when every value is (a NaN or an infinity makes it non-finite); only then is it scanned.
   const auto& time = result.columns.front();
   for (std::size_t c = 0; c < result.columns.size(); ++c) {
+    double sum = 0.0;
+    for (double value : result.columns[c]) sum += value;
+    if (std::isfinite(sum)) continue;
     for (std::size_t r = 0; r < result.columns[c].size(); ++r) {
       if (std::isfinite(result.columns[c][r])) continue;
       std::ostringstream message;
