@@ -1,3 +1,9 @@
+# Optional physics engines: each an option; when ON its library is required (never a silent skip), and
+# its factory.cc registers the adapter; when OFF no_factory.cc registers a stub that says so by name.
+option(SLIDELAB_WITH_BULLET "Build the bullet engine (Bullet 3, double precision)" ON)
+
+add_subdirectory(physics)
+
 add_library(slidelab_engines
   engine.cc
   engine_registry.cc
@@ -8,8 +14,14 @@ add_library(slidelab_engines
   native/decoupled_engine.cc
   native/coupled_engine.cc
   native/native_engines.cc
-  bullet/no_factory.cc
-  ode/no_factory.cc
 )
 add_library(slidelab::engines ALIAS slidelab_engines)
-target_link_libraries(slidelab_engines PUBLIC slidelab::core)
+target_link_libraries(slidelab_engines PUBLIC slidelab::core slidelab::physics)
+
+if(SLIDELAB_WITH_BULLET)
+  add_subdirectory(bullet)
+  target_link_libraries(slidelab_engines PUBLIC slidelab::bullet)
+else()
+  target_sources(slidelab_engines PRIVATE bullet/no_factory.cc)
+endif()
+target_sources(slidelab_engines PRIVATE ode/no_factory.cc)

@@ -1,0 +1,39 @@
+#pragma once
+// Turns a physics engine's step states into the standard channels (core/result.h) with the native
+// solver's definitions (DESIGN.md: energy): accelerations by differencing the engine's velocities over
+// one step, interface forces from the engine's contact impulses over the step, and each energy term
+// integrated step by step from the same quantities, so the residual measures the engine's own balance.
+
+#include "core/result.h"
+#include "core/table_motion.h"
+#include "engines/physics/physics_plan.h"
+#include "engines/physics/physics_world.h"
+
+namespace slidelab {
+
+class ChannelRecorder {
+ public:
+  ChannelRecorder(const PhysicsPlan& plan, const TableMotion& table, Result* result);
+
+  // Step k took the body from `before` (at time t = k h) to `after` under `command`; `sticking` is the
+  // interface state at t. Accumulates the energy integrals and appends the row of time t when k is a
+  // multiple of the output stride (a row needs the step after it, for the accelerations and forces).
+  void RecordStep(long k, const WorldState& before, const WorldState& after, const StepCommand& command,
+                  double table_vel_before, bool sticking);
+
+ private:
+  void AppendRow(double t, const WorldState& before, const WorldState& after, double table_vel_before,
+                 bool sticking);
+
+  const PhysicsPlan& plan_;
+  const TableMotion& table_;
+  Result* result_;
+  ChannelLayout layout_;
+  Eigen::VectorXd masses_;
+  double table_start_ = 0.0, base_start_ = 0.0;
+  double energy_input_ = 0.0, energy_damping_ = 0.0, energy_friction_ = 0.0, energy_gravity_ = 0.0;
+  double initial_kinetic_ = 0.0, initial_strain_ = 0.0;
+  std::vector<double> row_;
+};
+
+}  // namespace slidelab
