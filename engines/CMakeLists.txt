@@ -1,6 +1,7 @@
 # Optional physics engines: each an option; when ON its library is required (never a silent skip), and
 # its factory.cc registers the adapter; when OFF no_factory.cc registers a stub that says so by name.
 option(SLIDELAB_WITH_BULLET "Build the bullet engine (Bullet 3, double precision)" ON)
+option(SLIDELAB_WITH_ODE "Build the ode engine (ODE 0.16, double precision)" ON)
 
 add_subdirectory(physics)
 
@@ -24,4 +25,9 @@ if(SLIDELAB_WITH_BULLET)
 else()
   target_sources(slidelab_engines PRIVATE bullet/no_factory.cc)
 endif()
-target_sources(slidelab_engines PRIVATE ode/no_factory.cc)
+if(SLIDELAB_WITH_ODE)
+  add_subdirectory(ode)
+  target_link_libraries(slidelab_engines PUBLIC slidelab::ode)
+else()
+  target_sources(slidelab_engines PRIVATE ode/no_factory.cc)
+endif()

@@ -1,0 +1,71 @@
+#include "engines/ode/ode_engine.h"
+
+#include "engines/ode/ode_config.h"
+#include "engines/ode/ode_runtime.h"
+#include "engines/ode/ode_settings.h"
+#include "engines/ode/ode_world.h"
+#include "engines/physics/physics_capabilities.h"
+#include "engines/physics/physics_run.h"
+
+namespace slidelab {
+
+namespace {
+
+class OdeEngine : public Engine {
+ public:
+  std::string name() const override { return "ode"; }
+  std::string description() const override { return OdeEngineDescription(); }
+  std::optional<std::string> CannotRun(const Scenario& scenario) const override {
+    return PhysicsEngineCannotRun(name(), scenario);
+  }
+
+ protected:
+  Result DoRun(const Scenario& scenario) const override {
+    const OdeSettings settings = ReadOdeSettings(scenario);
+    const PhysicsPlan plan = BuildPhysicsPlan(scenario, settings.step, "engines.ode.step");
+    const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+    const double table_vel_start = (table.displacement(plan.step) - table.displacement(0.0)) / plan.step;
+    TakeOdeWarnings();
+    Result result = MakeResult(name(), scenario);
+    PhysicsRunStats stats;
+    {
+      OdeWorld world(plan, settings, table.displacement(0.0), table_vel_start);
+      stats = RunPhysics(plan, table, &world, &result);
+    }
+    const bool rocking = settings.base_rotation_free && !plan.fixed_base;
+
+    nlohmann::ordered_json info;
+    info["engine"] = "ODE " SLIDELAB_ODE_VERSION ", double precision";
+    info["settings"] = OdeSettingsJson(settings);
+    info["mapping"] = rocking ? "base box free to rock (differs from the native model, which has no rocking); "
+                                "plates on slider joints along x"
+                              : "base box with its rotation held at zero (rotation-free, as the native model); plates "
+                                "on slider joints along x";
+    if (rocking) {
+      info["differs_from_native"] = "engines.ode.base_rotation is free: the base may rock and lift, which the native "
+                                    "formulation excludes";
+    }
+    if (plan.fixed_base) info["fixed_base"] = "the base welded to the table by a fixed joint (no contact)";
+    info["table"] = "kinematic body (dBodySetKinematic), set each step to its position with the velocity that "
+                    "carries it to the next";
+    info["contact"] = "box-box, dContactApprox1 (mu a coefficient of the normal force), bounce 0, forces from "
+                      "contact joint feedback";
+    info["channels"] = PhysicsChannelNotes(plan);
+    info["slip_starts"] = stats.slip_starts;
+    const std::vector<std::string> warnings = TakeOdeWarnings();
+    info["warnings"] = warnings;
+    result.engine_info = info;
+    return result;
+  }
+};
+
+}  // namespace
+
+std::string OdeEngineDescription() {
+  return "ODE " SLIDELAB_ODE_VERSION " rigid bodies and slider joints (double precision) on a kinematic table, "
+         "static/kinetic friction emulated";
+}
+
+std::unique_ptr<Engine> MakeOdeEngine() { return std::make_unique<OdeEngine>(); }
+
+}  // namespace slidelab

@@ -1,0 +1,14 @@
+#pragma once
+// The ode engine: the scenario through ODE's rigid bodies and joints (ode_world.h), driven by the
+// engine-neutral physics driver (engines/physics/physics_run.h).
+
+#include <memory>
+
+#include "engines/engine.h"
+
+namespace slidelab {
+
+std::unique_ptr<Engine> MakeOdeEngine();
+std::string OdeEngineDescription();
+
+}  // namespace slidelab
