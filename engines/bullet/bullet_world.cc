@@ -74,7 +74,21 @@ struct BulletWorld::Impl {
   double BasePos() const { return floating ? body->getBasePos().x() : base_start_x + body->getJointPos(base_link); }
   double BaseVel() const { return floating ? body->getBaseVel().x() : body->getJointVel(base_link); }
   WorldState Read(bool with_forces) const;
+  void SetFriction(double coefficient);
 };
+
+// Bullet stores the combined coefficient in each contact point when it is created, and a point that
+// persists keeps it: a new coefficient must be written into the points the manifold already holds.
+void BulletWorld::Impl::SetFriction(double coefficient) {
+  base_collider->setFriction(coefficient);
+  const double combined = coefficient * kTableFriction;  // Bullet's rule: the product of the two
+  btDispatcher* d = world->getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
+    if (manifold->getBody0() != base_object && manifold->getBody1() != base_object) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) manifold->getContactPoint(c).m_combinedFriction = combined;
+  }
+}
 
 BulletWorld::Impl::Impl(const PhysicsPlan& p, const BulletSettings& s, double table_start, double table_vel_start)
     : plan(p), settings(s), plates(static_cast<int>(p.plates.size())) {
@@ -213,7 +227,8 @@ WorldState BulletWorld::Impl::Read(bool with_forces) const {
       force += sign * (point.m_normalWorldOnB * point.getAppliedImpulse() +
                        point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
                        point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2);
-      if (point.getDistance() <= 0.0) ++points;
+      // Touching: the point carried load (the GJK contacts are speculative, a hair apart at rest).
+      if (point.getAppliedImpulse() > 0.0) ++points;
     }
   }
   force /= plan.step;
@@ -240,7 +255,7 @@ WorldState BulletWorld::Step(const StepCommand& command) {
   pose.setIdentity();
   pose.setOrigin(btVector3(command.table_disp_next, 0.0, -0.5 * m.plan.table_size[2]));
   m.table_motion->setWorldTransform(pose);
-  m.base_collider->setFriction(command.friction_coefficient);
+  m.SetFriction(command.friction_coefficient);
   if (m.weld) m.weld->setVelocityTarget(command.table_vel);
 
   m.body->clearForcesAndTorques();

@@ -5,9 +5,11 @@
 namespace slidelab {
 
 namespace {
-// Relative margin under mu_s N at which the engine's friction counts as saturated: its solvers clamp
-// the friction impulse at exactly mu N, so only rounding separates a saturated contact from the bound.
-constexpr double kSaturationMargin = 1e-6;
+// Relative margin under mu_s N at which the engine's friction counts as saturated. An iterative solver
+// clamps each friction row at mu times the normal impulse of its own iteration, and the normal impulse
+// still moves in later iterations: Bullet's 50 iterations leave a sliding contact at 0.999993 mu N.
+// 1e-4 is ten times that shortfall, and the base must also move against the friction to switch.
+constexpr double kSaturationMargin = 1e-4;
 }  // namespace
 
 StickSlipEmulation::StickSlipEmulation(double static_coefficient, double kinetic_coefficient)
