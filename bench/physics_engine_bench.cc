@@ -1,0 +1,46 @@
+// Cost per simulated second of each engine on the free reference study (issues 3 and 4: the README
+// gives these beside the native engines'). Each iteration runs a 4 s stretch of the study (2 s of
+// motion with its 1 s ramps, 2 s of rest); the counter sim_s_per_wall_s is simulated seconds per
+// second of wall time, and the time per iteration divided by 4 is the cost per simulated second.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/scenario_loader.h"
+#include "engines/engine_registry.h"
+
+namespace slidelab {
+namespace {
+
+Scenario FreeStudy() {
+  EngineRegistry::Global();  // registers the engines' scenario sections before loading
+  return LoadScenario(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml",
+                      {ParseOverride("excitation.duration=2.0")});
+}
+
+void BM_FreeStudy(benchmark::State& state, const std::string& engine_name) {
+  const auto& registry = EngineRegistry::Global();
+  if (!registry.compiled(engine_name)) {
+    state.SkipWithError(("engine " + engine_name + " is not compiled in").c_str());
+    return;
+  }
+  const Engine& engine = registry.Get(engine_name);
+  const Scenario scenario = FreeStudy();
+  const double simulated = scenario.excitation.end_time();
+  for (auto _ : state) {
+    Result result = engine.Run(scenario);
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(simulated * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["simulated_s"] = simulated;
+}
+
+BENCHMARK_CAPTURE(BM_FreeStudy, coupled, std::string("coupled"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, bullet, std::string("bullet"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, ode, std::string("ode"))->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace slidelab
+
+BENCHMARK_MAIN();
