@@ -148,7 +148,6 @@ void BulletWorld::Impl::Translate(double table_start, double table_vel_start) {
     body = std::make_unique<btMultiBody>(links, plan.base_mass, BoxInertia(plan.base_mass, base_full), false, false);
     body->setBasePos(btVector3(base_start_x, 0.0, base_half_height));
     body->setWorldToBaseRot(identity);
-    body->setBaseVel(btVector3(table_vel_start, 0.0, 0.0));
   } else {
     body = std::make_unique<btMultiBody>(links, 0.0, btVector3(0, 0, 0), true, false);
     body->setBasePos(btVector3(base_start_x, 0.0, base_half_height));
@@ -170,7 +169,9 @@ void BulletWorld::Impl::Translate(double table_start, double table_vel_start) {
   body->setAngularDamping(0.0);
   body->setCanSleep(false);
   body->setHasSelfCollision(false);
-  if (!floating) body->setJointVel(base_link, table_vel_start);
+  // Velocities after finalizeMultiDof, which sizes the state they live in.
+  if (floating) body->setBaseVel(btVector3(table_vel_start, 0.0, 0.0));
+  else body->setJointVel(base_link, table_vel_start);
   for (int i = 0; i < plates; ++i) {
     body->setJointPos(first_plate_link + i, plan.initial_plate_disp[i]);
     body->setJointVel(first_plate_link + i, 0.0);

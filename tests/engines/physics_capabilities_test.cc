@@ -101,6 +101,17 @@ TEST_P(PhysicsCapabilities, RunExitsThreeWithTheReason) {
   std::filesystem::remove_all(folder);
 }
 
+TEST_P(PhysicsCapabilities, ARockingBaseRunsAndSaysItDiffersFromTheNativeModel) {
+  const Scenario scenario = LoadTestScenario(
+      "scenarios/botero_romo_free.yaml", {"engines." + engine + ".base_rotation=free", "excitation.duration=2.0"});
+  const Result result = Get().Run(scenario);
+  ASSERT_TRUE(result.engine_info.contains("differs_from_native"));
+  EXPECT_NE(result.engine_info["differs_from_native"].get<std::string>().find("rock"), std::string::npos);
+  // The default, rotation-free base has no such note.
+  const Result native_like = Get().Run(LoadTestScenario("scenarios/botero_romo_free.yaml", {"excitation.duration=2.0"}));
+  EXPECT_FALSE(native_like.engine_info.contains("differs_from_native"));
+}
+
 INSTANTIATE_TEST_SUITE_P(CompiledPhysicsEngines, PhysicsCapabilities, ::testing::ValuesIn(CompiledPhysicsEngines()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
