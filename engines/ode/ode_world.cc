@@ -85,13 +85,18 @@ void OdeWorld::Impl::Translate(double table_start, double table_vel_start) {
   dGeomSetBody(table_geom, table);
 
   rotation_free = !settings.base_rotation_free || plan.fixed_base;
+  // ODE's contact is a spring of stiffness ERP / (step CFM): start the base at the depth where it carries
+  // the body's weight, so the run does not begin with the base dropping onto the table.
+  const double rest_depth =
+      plan.fixed_base || settings.erp <= 0.0 ? 0.0 : plan.normal_force * plan.step * settings.cfm / settings.erp;
   const double base_half_height = 0.5 * plan.base_size[2];
+  const double base_z = base_half_height - rest_depth;
   base = dBodyCreate(world);
   dMass mass;
   dMassSetBoxTotal(&mass, plan.base_mass, plan.base_size[0], plan.base_size[1], plan.base_size[2]);
   if (rotation_free) ScaleRotationalInertia(&mass);
   dBodySetMass(base, &mass);
-  dBodySetPosition(base, table_start, 0.0, base_half_height);
+  dBodySetPosition(base, table_start, 0.0, base_z);
   dBodySetLinearVel(base, table_vel_start, 0.0, 0.0);
   // Rotation-free: ODE clamps the angular speed to 0 after each step, so the base only translates.
   if (rotation_free) dBodySetMaxAngularSpeed(base, 0.0);
@@ -106,14 +111,14 @@ void OdeWorld::Impl::Translate(double table_start, double table_vel_start) {
     dMassSetCylinderTotal(&plate_mass, plate.mass, 3, plate.radius, plate.thickness);
     if (rotation_free) ScaleRotationalInertia(&plate_mass);
     dBodySetMass(body, &plate_mass);
-    dBodySetPosition(body, table_start, 0.0, 2.0 * base_half_height + plate.height);
+    dBodySetPosition(body, table_start, 0.0, base_z + base_half_height + plate.height);
     dBodySetLinearVel(body, table_vel_start, 0.0, 0.0);
     if (rotation_free) dBodySetMaxAngularSpeed(body, 0.0);
     dJointID slider = dJointCreateSlider(world, nullptr);
     dJointAttach(slider, body, base);
     dJointSetSliderAxis(slider, 1.0, 0.0, 0.0);
     // The slider's zero is where it was attached; start the plate at its static equilibrium.
-    dBodySetPosition(body, table_start + plan.initial_plate_disp[i], 0.0, 2.0 * base_half_height + plate.height);
+    dBodySetPosition(body, table_start + plan.initial_plate_disp[i], 0.0, base_z + base_half_height + plate.height);
     plate_bodies.push_back(body);
     sliders.push_back(slider);
   }

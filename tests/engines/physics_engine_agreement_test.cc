@@ -93,6 +93,13 @@ TEST_P(PhysicsEngineAgreement, InterfaceForceBalancesTheBodysMomentum) {
   // 1e-6 N against forces of ~170 N: both sides come from the same step, so only rounding (and the
   // solver's residual) separates them; a sign or frame error would show as hundreds of newtons.
   EXPECT_LT(worst, 1e-6);
+
+  // The contact carries the body's weight, N = M_t g (522.9 N here): within 1e-4 of it (relative) once
+  // ODE's contact spring has settled (10 ms); Bullet stays within 2.4e-5 throughout, ODE within 1e-6.
+  const auto& normal = result.column("normal_force");
+  for (std::size_t r = 10; r < result.rows(); ++r) {
+    ASSERT_NEAR(normal[r], scenario.normal_force(), 1e-4 * scenario.normal_force()) << "t = " << result.column("time")[r];
+  }
 }
 
 TEST_P(PhysicsEngineAgreement, FreeReferenceStudy) {
