@@ -33,7 +33,9 @@ void ChannelRecorder::RecordStep(long k, const WorldState& before, const WorldSt
     initial_strain_ = masses_.size() > 0 ? 0.5 * before.plate_disp.dot(plan_.stiffness * before.plate_disp) : 0.0;
   }
   const double t = static_cast<double>(k) * h;
-  if (k % plan_.output_stride == 0) AppendRow(t, before, after, table_vel_before, sticking);
+  // Rows on the output grid, and a last one at the last step when the end is not on the grid (as the
+  // native engines end on the end time; here it is the last whole step before it).
+  if (k % plan_.output_stride == 0 || k == plan_.steps) AppendRow(t, before, after, table_vel_before, sticking);
 
   // The step's powers, each force held over the step against the mean of the velocities at its ends
   // (the engines integrate velocity first, then position: semi-implicit Euler).

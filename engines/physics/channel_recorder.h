@@ -17,7 +17,8 @@ class ChannelRecorder {
 
   // Step k took the body from `before` (at time t = k h) to `after` under `command`; `sticking` is the
   // interface state at t. Accumulates the energy integrals and appends the row of time t when k is a
-  // multiple of the output stride (a row needs the step after it, for the accelerations and forces).
+  // multiple of the output stride or the last step (a row needs the step after it, for the accelerations
+  // and forces).
   void RecordStep(long k, const WorldState& before, const WorldState& after, const StepCommand& command,
                   double table_vel_before, bool sticking);
 

@@ -66,6 +66,19 @@ TEST(PhysicsRun, WritesOneRowPerOutputStepAndGivesTheStaticCoefficientWhileStick
   for (std::size_t r = 0; r < result.rows(); ++r) EXPECT_NEAR(acc[r], table_acc[r], 1e-3) << r;
 }
 
+TEST(PhysicsRun, EndsWithARowAtTheLastStepWhenTheEndIsOffTheOutputGrid) {
+  Scenario scenario = RigidBlock();
+  scenario.excitation.tail = 0.0105;  // s: the end, 1.0105 s, lies between output rows
+  const PhysicsPlan plan = BuildPhysicsPlan(scenario, 1e-4, "engines.test.step");
+  const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+  GluedWorld world(2.0, plan.step, 0.0);
+  Result result = MakeResult("test", scenario);
+  RunPhysics(plan, table, &world, &result);
+  ASSERT_EQ(result.rows(), 1012u);  // 0 to 1.010 s every 1 ms, then the last step
+  // s: the last whole step at or before the end (rounding of 10105 steps of 1e-4 s).
+  EXPECT_NEAR(result.column("time").back(), 1.0105, 1e-12);
+}
+
 TEST(PhysicsRun, ANonFiniteStateStopsTheRunWithTheTime) {
   const Scenario scenario = RigidBlock();
   const PhysicsPlan plan = BuildPhysicsPlan(scenario, 1e-4, "engines.test.step");
