@@ -22,7 +22,7 @@ constexpr double kTableFriction = 1.0;
 // The weld of the fixed condition is a velocity motor on the base's x joint; this bounds its impulse
 // per step far above any force the body can need.
 constexpr double kWeldMaxImpulse = 1e9;  // N s
-// Mass given to the massless vertical carriage of the rotation-free base (its weight is cancelled by an
+// Mass of the vertical carriage under the rotation-free base (its weight is cancelled by an
 // applied force, so the contact carries exactly the body's weight); a fraction of the base keeps the
 // Featherstone mass matrix well conditioned.
 constexpr double kCarriageMassRatio = 0.1;
@@ -66,7 +66,6 @@ struct BulletWorld::Impl {
   std::unique_ptr<btMultiBodyLinkCollider> base_collider;
   std::unique_ptr<btMultiBodyJointMotor> weld;
   btCollisionObject* base_object = nullptr;
-  double table_x = 0.0;
 
   Impl(const PhysicsPlan& p, const BulletSettings& s, double table_start, double table_vel_start);
   ~Impl();
@@ -125,8 +124,7 @@ void BulletWorld::Impl::Translate(double table_start, double table_vel_start) {
   table_shape->initializePolyhedralFeatures();
   btTransform table_pose;
   table_pose.setIdentity();
-  table_x = table_start;
-  table_pose.setOrigin(btVector3(table_x, 0.0, -0.5 * plan.table_size[2]));
+  table_pose.setOrigin(btVector3(table_start, 0.0, -0.5 * plan.table_size[2]));
   table_motion = std::make_unique<btDefaultMotionState>(table_pose);
   btRigidBody::btRigidBodyConstructionInfo table_info(0.0, table_motion.get(), table_shape.get());
   table = std::make_unique<btRigidBody>(table_info);
