@@ -133,6 +133,19 @@ TEST_P(PhysicsEngineAgreement, FixedReferenceStudy) {
   }
 }
 
+TEST_P(PhysicsEngineAgreement, FlexibleBodyCreepsDownASlope) {
+  // Not in the issues: the free study on a 5 degree slope (4 s of motion, 2 s of rest) checks the tilted
+  // gravity of the plan. The body ratchets 252 mm downslope; 0.5 % (relative) of it is a margin over the
+  // 0.004 % reached that still catches a slope off by a tenth of a degree (1.9 % more creep).
+  const Scenario scenario = LoadTestScenario("scenarios/botero_romo_free.yaml",
+                                             {"interface.incline_deg=5", "excitation.duration=4.0"});
+  const Result reference = RunEngine("coupled", scenario);
+  const Result result = RunEngine(engine, scenario);
+  const double final_ref = reference.column("sliding_disp").back();
+  EXPECT_GT(final_ref, 0.2);  // m downslope
+  EXPECT_NEAR(result.column("sliding_disp").back(), final_ref, 0.005 * final_ref);
+}
+
 INSTANTIATE_TEST_SUITE_P(CompiledPhysicsEngines, PhysicsEngineAgreement,
                          ::testing::ValuesIn(CompiledPhysicsEngines()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
