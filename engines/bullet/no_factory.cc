@@ -6,7 +6,7 @@ EngineEntry BulletEngineEntry() {
   EngineEntry entry;
   entry.name = "bullet";
   entry.description = "the bullet physics engine (not in this build)";
-  entry.not_compiled_reason = "this build has no bullet adapter (configured with -DSLIDELAB_WITH_BULLET=OFF)";
+  entry.not_compiled_reason = "configured with -DSLIDELAB_WITH_BULLET=OFF";
   return entry;
 }
 

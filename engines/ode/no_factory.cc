@@ -6,7 +6,7 @@ EngineEntry OdeEngineEntry() {
   EngineEntry entry;
   entry.name = "ode";
   entry.description = "the ode physics engine (not in this build)";
-  entry.not_compiled_reason = "this build has no ode adapter (configured with -DSLIDELAB_WITH_ODE=OFF)";
+  entry.not_compiled_reason = "configured with -DSLIDELAB_WITH_ODE=OFF";
   return entry;
 }
 
