@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "core/scenario_loader.h"
 #include "engines/engine_registry.h"
@@ -12,20 +13,22 @@
 namespace slidelab {
 namespace {
 
-Scenario FreeStudy() {
+Scenario FreeStudy(const std::string& setting) {
   EngineRegistry::Global();  // registers the engines' scenario sections before loading
-  return LoadScenario(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml",
-                      {ParseOverride("excitation.duration=2.0")});
+  std::vector<Override> overrides = {ParseOverride("excitation.duration=2.0")};
+  if (!setting.empty()) overrides.push_back(ParseOverride(setting));
+  return LoadScenario(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml", overrides);
 }
 
-void BM_FreeStudy(benchmark::State& state, const std::string& engine_name) {
+// `setting`: one engine setting (key=value) to benchmark besides the defaults, or empty.
+void BM_FreeStudy(benchmark::State& state, const std::string& engine_name, const std::string& setting) {
   const auto& registry = EngineRegistry::Global();
   if (!registry.compiled(engine_name)) {
     state.SkipWithError(("engine " + engine_name + " is not compiled in").c_str());
     return;
   }
   const Engine& engine = registry.Get(engine_name);
-  const Scenario scenario = FreeStudy();
+  const Scenario scenario = FreeStudy(setting);
   const double simulated = scenario.excitation.end_time();
   for (auto _ : state) {
     Result result = engine.Run(scenario);
@@ -36,9 +39,11 @@ void BM_FreeStudy(benchmark::State& state, const std::string& engine_name) {
   state.counters["simulated_s"] = simulated;
 }
 
-BENCHMARK_CAPTURE(BM_FreeStudy, coupled, std::string("coupled"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FreeStudy, bullet, std::string("bullet"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FreeStudy, ode, std::string("ode"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, coupled, std::string("coupled"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, bullet, std::string("bullet"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, ode, std::string("ode"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, ode_quickstep, std::string("ode"), std::string("engines.ode.stepper=quick"))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace slidelab
