@@ -43,7 +43,8 @@ class BulletEngine : public Engine {
     }
     if (plan.fixed_base) info["fixed_base"] = "the base's x joint welded to the table by an unbounded velocity motor";
     info["table"] = "kinematic box, its pose set once per stepSimulation call (velocity consistent with positions)";
-    info["contact"] = "box-box, friction = base coefficient x table 1 (Bullet multiplies them), two friction "
+    info["contact"] = "box-box through GJK with polyhedral face clipping, friction = base coefficient x table 1 "
+                      "(Bullet multiplies them; written into persisting contact points each step), two friction "
                       "directions, no friction anchors, restitution 0";
     info["multibody_damping"] = "linear and angular 0";
     info["channels"] = PhysicsChannelNotes(plan);

@@ -48,8 +48,11 @@ class OdeEngine : public Engine {
     if (plan.fixed_base) info["fixed_base"] = "the base welded to the table by a fixed joint (no contact)";
     info["table"] = "kinematic body (dBodySetKinematic), set each step to its position with the velocity that "
                     "carries it to the next";
-    info["contact"] = "box-box, dContactApprox1 (mu a coefficient of the normal force), bounce 0, forces from "
-                      "contact joint feedback";
+    info["contact"] = std::string("box-box, dContactApprox1 (mu a coefficient of the normal force), friction rows "
+                                  "with their own CFM (dContactSlip1/2 = engines.ode.friction_cfm), bounce 0, "
+                                  "forces from contact joint feedback") +
+                      (rocking ? "" : "; the face's points merged into one contact at their centroid, the base's "
+                                      "rotational inertia scaled by 1e6 and its angular speed clamped to 0");
     info["channels"] = PhysicsChannelNotes(plan);
     info["slip_starts"] = stats.slip_starts;
     const std::vector<std::string> warnings = TakeOdeWarnings();
