@@ -1,4 +1,9 @@
+# Google Benchmark programs (never timed tests).
 add_executable(native_bench native_bench.cc)
 target_link_libraries(native_bench PRIVATE slidelab::engines benchmark::benchmark)
 target_compile_definitions(native_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                SLIDELAB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(physics_engine_bench physics_engine_bench.cc)
+target_link_libraries(physics_engine_bench PRIVATE benchmark::benchmark slidelab::engines)
+target_compile_definitions(physics_engine_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
