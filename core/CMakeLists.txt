@@ -3,6 +3,9 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(slidelab_core
   atomic_file.cc
   body_model.cc
+  compare_metrics.cc
+  compare_section.cc
+  compare_verdicts.cc
   linear_response.cc
   record_reader.cc
   result.cc

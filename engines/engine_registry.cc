@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/compare_section.h"
 #include "core/error.h"
 #include "engines/builtin_engines.h"
 
@@ -10,6 +11,7 @@ namespace slidelab {
 EngineRegistry& EngineRegistry::Global() {
   static EngineRegistry* registry = [] {
     auto* built = new EngineRegistry();
+    RegisterCompareSection();  // the compare section is read by run, check and compare alike
     RegisterBuiltinEngines(built);
     return built;
   }();
