@@ -1,5 +1,8 @@
 add_library(slidelab_cli_lib
   check_command.cc
+  compare_command.cc
+  compare_plots.cc
+  compare_report.cc
   engines_command.cc
   modes_command.cc
   modes_report.cc

@@ -1,0 +1,176 @@
+// slidelab compare SCENARIO [SCENARIO2] [--engines a,b] [--reference coupled] [--out DIR] [--no-plots]
+#include <algorithm>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/compare_plots.h"
+#include "cli/compare_report.h"
+#include "core/error.h"
+#include "core/result_writer.h"
+#include "core/scenario_loader.h"
+#include "core/scenario_sections.h"
+#include "engines/engine_registry.h"
+
+namespace slidelab::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;
+  std::string engines = "coupled,decoupled,newmark,bullet,ode";
+  std::string reference;  // empty: the scenario's compare.reference
+  std::string out = "out";
+  bool no_plots = false;
+  ScenarioOptions scenario;
+};
+
+EngineOutcome RunEngine(const Scenario& scenario, const std::string& engine_name, const std::string& out_dir) {
+  EngineOutcome outcome;
+  outcome.engine = engine_name;
+  try {
+    const Engine& engine = EngineRegistry::Global().Get(engine_name);
+    Result result = engine.Run(scenario);
+    outcome.summary = Summarize(result);
+    const WrittenFiles files = WriteResult(result, *outcome.summary, out_dir);
+    outcome.csv = files.csv;
+    outcome.json = files.json;
+    outcome.result = std::move(result);
+    outcome.status = EngineStatus::kRan;
+  } catch (const UnsupportedError& error) {
+    // Skipped with its reason, never replaced by another engine.
+    outcome.status = EngineStatus::kSkipped;
+    outcome.reason = error.what();
+  } catch (const RunError& error) {
+    outcome.status = EngineStatus::kRunFailed;
+    outcome.reason = error.what();
+  }
+  return outcome;
+}
+
+CompareRun CompareScenario(const Scenario& scenario, const CompareOptions& options,
+                           const std::vector<std::string>& listed) {
+  CompareRun run;
+  run.scenario = scenario;
+  run.reference = options.reference.empty() ? SectionText(scenario, "compare", "reference") : options.reference;
+  if (!EngineRegistry::Global().known(run.reference)) {
+    throw InputError((options.reference.empty() ? scenario.source_file + ": compare.reference" : std::string("--reference")) +
+                     ": unknown engine '" + run.reference + "'");
+  }
+  run.settings = CompareSettingsOf(scenario);
+  run.zoom = ZoomWindowOf(scenario);
+  if (!(run.zoom.end > run.zoom.start)) {
+    throw InputError(scenario.source_file + ": compare.zoom_end (" + std::to_string(run.zoom.end) +
+                     ") must be after compare.zoom_start (" + std::to_string(run.zoom.start) + ")");
+  }
+  // The reference runs first even when --engines leaves it out: everything is measured against it.
+  std::vector<std::string> engines = {run.reference};
+  for (const auto& name : listed) {
+    if (name != run.reference) engines.push_back(name);
+  }
+  for (const auto& name : engines) {
+    run.engines.push_back(RunEngine(scenario, name, options.out));
+    const EngineOutcome& outcome = run.engines.back();
+    std::cerr << scenario.name << " / " << name << ": "
+              << (outcome.status == EngineStatus::kRan ? "ran" : outcome.reason) << "\n";
+  }
+  const EngineOutcome* reference = run.reference_outcome();
+  if (reference->status != EngineStatus::kRan) {
+    bool any_ran = false;
+    for (const auto& outcome : run.engines) any_ran = any_ran || outcome.status == EngineStatus::kRan;
+    const std::string message = scenario.name + ": the reference engine " + run.reference +
+                                " did not run, so nothing can be compared (" + reference->reason + ")" +
+                                (any_ran ? "; choose another with --reference" : "; no engine could run");
+    if (reference->status == EngineStatus::kRunFailed) throw RunError(message);
+    throw UnsupportedError(message);
+  }
+  for (auto& outcome : run.engines) {
+    if (outcome.engine == run.reference || outcome.status != EngineStatus::kRan) continue;
+    outcome.metrics = CompareResults(*reference->result, *outcome.result, run.settings);
+    outcome.verdicts = Judge(MetricValues(*outcome.metrics), TolerancesFor(scenario, outcome.engine));
+  }
+  return run;
+}
+
+void PrintVerdicts(const CompareRun& run, const CompareFiles& files) {
+  std::cout << run.scenario.name << ": " << OverallVerdict(run) << " (reference " << run.reference << ") -> "
+            << files.markdown << "\n";
+  for (const auto& outcome : run.engines) {
+    if (outcome.engine == run.reference) continue;
+    std::cout << "  " << outcome.engine << ": ";
+    if (outcome.status != EngineStatus::kRan) {
+      std::cout << (outcome.status == EngineStatus::kSkipped ? "skipped: " : "run failed: ") << outcome.reason << "\n";
+      continue;
+    }
+    int failed = 0, judged = 0;
+    for (const auto& verdict : outcome.verdicts) {
+      failed += verdict.state == VerdictState::kFail;
+      judged += verdict.state != VerdictState::kNotJudged;
+    }
+    if (judged == 0) std::cout << "reported, not judged (no tolerance)\n";
+    else std::cout << (failed ? "FAIL" : "pass") << " (" << judged - failed << " of " << judged << " tolerances met)\n";
+    for (const auto& verdict : outcome.verdicts) {
+      if (verdict.state == VerdictState::kFail) std::cout << "    FAIL " << verdict.reason << "\n";
+    }
+  }
+}
+
+int Compare(const CompareOptions& options) {
+  std::vector<Override> overrides;
+  for (const auto& text : options.scenario.overrides) overrides.push_back(ParseOverride(text));
+  const std::vector<std::string> engines = ParseEngineList(options.engines);
+  // Load every scenario first: bad input stops the command before anything runs or is written.
+  std::vector<Scenario> scenarios;
+  for (const auto& path : options.scenarios) scenarios.push_back(LoadScenario(path, overrides));
+  if (scenarios.size() == 2 && scenarios[0].name == scenarios[1].name) {
+    throw InputError("compare: the two scenarios have the same name '" + scenarios[0].name +
+                     "'; their output files would collide");
+  }
+
+  std::vector<CompareRun> runs;
+  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(scenario, options, engines));
+
+  const bool plots = !options.no_plots && GnuplotAvailable();
+  for (auto& run : runs) {
+    if (options.no_plots) run.plots_note = "Plots not drawn (--no-plots).";
+    else if (!plots) run.plots_note = "Plots not drawn: gnuplot is not installed (apt-get install gnuplot-nox).";
+    else run.plots = DrawComparePlots(run, options.out);
+  }
+  if (plots && runs.size() == 2) {
+    const auto overlay = DrawScenarioOverlay(runs[0], runs[1], options.out);
+    for (auto& run : runs) run.plots.insert(run.plots.end(), overlay.begin(), overlay.end());
+  }
+  if (!plots && !options.no_plots) std::cerr << "slidelab: warning: gnuplot not installed; no plots drawn\n";
+
+  int exit_code = kExitOk;
+  for (const auto& run : runs) {
+    const CompareFiles files = WriteCompareReport(run, options.out);
+    PrintVerdicts(run, files);
+    if (run.failed()) exit_code = kExitCheckFailed;
+    else if (run.any_run_failed() && exit_code == kExitOk) exit_code = kExitRunFailed;
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+void AddCompareCommand(CLI::App& app, Action* action) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command = app.add_subcommand(
+      "compare", "run a scenario through several engines and compare them with a reference; write "
+                 "DIR/<name>.compare.md, .json and plots (exit 1 when a tolerance fails)");
+  command->add_option("scenario", options->scenarios,
+                      "scenario file (YAML); a second one (e.g. fixed and free) is overlaid on the first")
+      ->required()
+      ->expected(1, 2);
+  command->add_option("--engines", options->engines,
+                      "comma-separated engines; one not compiled or unable to run is skipped with its reason")
+      ->capture_default_str();
+  command->add_option("--reference", options->reference,
+                      "engine the others are compared against (default: the scenario's compare.reference, coupled)");
+  command->add_option("--out", options->out, "output folder")->capture_default_str();
+  command->add_flag("--no-plots", options->no_plots, "skip the PNG plots (gnuplot)");
+  AddScenarioOptions(command, &options->scenario);
+  command->callback([action, options] { *action = [options] { return Compare(*options); }; });
+}
+
+}  // namespace slidelab::cli
