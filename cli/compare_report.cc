@@ -240,7 +240,7 @@ nlohmann::ordered_json CompareJson(const CompareRun& run) {
       e["events"] = {{"reference_events", m.events.reference_events}, {"candidate_events", m.events.candidate_events},
                      {"matched", m.events.matched}, {"missing", m.events.missing}, {"extra", m.events.extra},
                      {"mean_abs_shift_s", m.events.mean_abs_shift}, {"max_abs_shift_s", m.events.max_abs_shift},
-                     {"mean_shift_s", m.events.mean_shift}};
+                     {"mean_shift_s", m.events.mean_shift}, {"first_slip_shift_s", JsonNumber(m.events.first_slip_shift)}};
       e["verdict"] = EngineVerdict(outcome);
       e["verdicts"] = nlohmann::ordered_json::array();
       for (const auto& verdict : outcome.verdicts) {

@@ -123,6 +123,16 @@ EventMatchSummary MatchEvents(const std::vector<Event>& reference, const std::ve
     out.max_abs_shift = std::max(out.max_abs_shift, std::abs(best_shift));
   }
   out.extra = out.candidate_events - out.matched;
+  auto first_slip = [](const std::vector<Event>& events) -> const Event* {
+    for (const auto& event : events) {
+      if (event.kind == EventKind::kSlipStart) return &event;
+    }
+    return nullptr;
+  };
+  const Event* reference_first = first_slip(reference);
+  const Event* candidate_first = first_slip(candidate);
+  if (reference_first && candidate_first) out.first_slip_shift = std::abs(candidate_first->time - reference_first->time);
+  else if (reference_first || candidate_first) out.first_slip_shift = kInfinity;
   if (out.matched > 0) {
     out.mean_abs_shift = sum_abs / out.matched;
     out.mean_shift = sum / out.matched;
@@ -221,6 +231,7 @@ std::vector<MetricValue> MetricValues(const CompareMetrics& m) {
     out.push_back({"nrmse_plate_acc", "1", plate_nrmse});
     out.push_back({"rms_plate_acc", "m/s2", plate_rms});
   }
+  out.push_back({"first_slip_shift", "s", m.events.first_slip_shift});
   out.push_back({"event_shift_mean", "s", m.events.mean_abs_shift});
   out.push_back({"event_shift_max", "s", m.events.max_abs_shift});
   out.push_back({"events_unmatched", "count", static_cast<double>(m.events.missing + m.events.extra)});

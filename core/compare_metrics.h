@@ -45,6 +45,8 @@ struct EventMatchSummary {
   double mean_abs_shift = 0.0;  // s, over the matched pairs (0 when none matched)
   double max_abs_shift = 0.0;   // s
   double mean_shift = 0.0;      // s, signed (candidate later > 0)
+  // s, |shift| of the first slip start; 0 when neither slips, +inf when only one does.
+  double first_slip_shift = 0.0;
 };
 
 struct CompareMetrics {

@@ -14,6 +14,7 @@ const std::vector<MetricKey>& CompareMetricKeys() {
       {"rms_base_acc", "m/s2", "RMS of the base_acc difference"},
       {"nrmse_plate_acc", "1", "largest over the plates of the plateK_acc NRMSE"},
       {"rms_plate_acc", "m/s2", "largest over the plates of the plateK_acc RMS difference"},
+      {"first_slip_shift", "s", "|time shift| of the first slip start (inf when only one of the two slips)"},
       {"event_shift_mean", "s", "mean |time shift| of the matched slip events"},
       {"event_shift_max", "s", "largest |time shift| of the matched slip events"},
       {"events_unmatched", "count", "slip events missing from the candidate plus extra ones in it"},

@@ -73,8 +73,9 @@ std::vector<Verdict> Judge(const std::vector<MetricValue>& metrics, const std::v
       verdict.state = VerdictState::kPass;
     } else {
       verdict.state = VerdictState::kFail;
-      verdict.reason = fmt::format("{} = {:.4g} {} exceeds the tolerance {:.4g} {}", metric->key, metric->value,
-                                   metric->unit, tolerance.limit, metric->unit);
+      const std::string unit = metric->unit == "1" ? "" : " " + metric->unit;  // "1": a ratio, no unit
+      verdict.reason = fmt::format("{} = {:.4g}{} exceeds the tolerance {:.4g}{}", metric->key, metric->value, unit,
+                                   tolerance.limit, unit);
     }
     out.push_back(verdict);
   }

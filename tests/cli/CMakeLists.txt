@@ -1,1 +1,2 @@
-
+slidelab_add_test(compare_command_test compare_command_test.cc)
+add_dependencies(compare_command_test slidelab)

@@ -83,6 +83,14 @@ TEST(CompareMetrics, MatchesEventsOneByOneByKindAndDirection) {
   EXPECT_NEAR(m.mean_abs_shift, (0.02 + 0.05) / 2, kTight);
   EXPECT_NEAR(m.max_abs_shift, 0.05, kTight);
   EXPECT_NEAR(m.mean_shift, (0.02 - 0.05) / 2, kTight);
+  EXPECT_NEAR(m.first_slip_shift, 0.02, kTight);
+}
+
+TEST(CompareMetrics, FirstSlipShiftWhenOnlyOneSlips) {
+  const std::vector<Event> slips = {{1.0, EventKind::kSlipStart, 1}};
+  EXPECT_EQ(MatchEvents({}, {}, 0.1).first_slip_shift, 0.0);
+  EXPECT_TRUE(std::isinf(MatchEvents(slips, {}, 0.1).first_slip_shift));
+  EXPECT_TRUE(std::isinf(MatchEvents({}, slips, 0.1).first_slip_shift));
 }
 
 TEST(CompareMetrics, EachReferenceEventTakesTheNearestCandidate) {
