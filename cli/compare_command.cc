@@ -47,6 +47,24 @@ EngineOutcome RunEngine(const Scenario& scenario, const std::string& engine_name
   return outcome;
 }
 
+// compare.tolerances.<engine>.* must name a known engine: a misspelt one would be silently unused.
+void CheckToleranceEngines(const Scenario& scenario) {
+  const auto section = scenario.sections.find("compare");
+  if (section == scenario.sections.end()) return;
+  for (const auto& entry : section->second) {
+    const std::string& key = entry.first;
+    if (key.rfind("tolerances.", 0) != 0) continue;
+    const std::size_t start = std::string("tolerances.").size();
+    const std::string engine = key.substr(start, key.find('.', start) - start);
+    if (!EngineRegistry::Global().known(engine)) {
+      std::string known;
+      for (const auto& name : EngineRegistry::Global().names()) known += (known.empty() ? "" : ", ") + name;
+      throw InputError(scenario.source_file + ": compare." + key + ": unknown engine '" + engine +
+                       "' (known engines: " + known + ")");
+    }
+  }
+}
+
 CompareRun CompareScenario(const Scenario& scenario, const CompareOptions& options,
                            const std::vector<std::string>& listed) {
   CompareRun run;
@@ -120,7 +138,10 @@ int Compare(const CompareOptions& options) {
   const std::vector<std::string> engines = ParseEngineList(options.engines);
   // Load every scenario first: bad input stops the command before anything runs or is written.
   std::vector<Scenario> scenarios;
-  for (const auto& path : options.scenarios) scenarios.push_back(LoadScenario(path, overrides));
+  for (const auto& path : options.scenarios) {
+    scenarios.push_back(LoadScenario(path, overrides));
+    CheckToleranceEngines(scenarios.back());
+  }
   if (scenarios.size() == 2 && scenarios[0].name == scenarios[1].name) {
     throw InputError("compare: the two scenarios have the same name '" + scenarios[0].name +
                      "'; their output files would collide");

@@ -132,6 +132,11 @@ TEST(CompareCommand, BadInputExitsTwo) {
   EXPECT_EQ(window.exit_code, 2) << window.output;
   EXPECT_NE(window.output.find("compare.zoom_end"), std::string::npos) << window.output;
 
+  const auto misspelt = RunSlidelab("compare " + scenario + " --set compare.tolerances.bulet.rms_base_acc=1 --out '" + out + "'",
+                                    out + "/6.txt");
+  EXPECT_EQ(misspelt.exit_code, 2) << misspelt.output;
+  EXPECT_NE(misspelt.output.find("unknown engine 'bulet'"), std::string::npos) << misspelt.output;
+
   const auto three = RunSlidelab("compare " + scenario + " " + scenario + " " + scenario + " --out '" + out + "'", out + "/5.txt");
   EXPECT_EQ(three.exit_code, 2) << three.output;
   // Nothing was written for bad input.
