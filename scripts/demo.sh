@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds in Release, and runs the reference study (fixed and free) through
-# the native engines, writing under out/ and printing the summary table.
+# the native engines, writing under out/ and printing the summary table, then compares them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 build/slidelab run scenarios/botero_romo_fixed.yaml scenarios/botero_romo_free.yaml \
   --engines coupled,decoupled,newmark --out out --plot
+# The compare report of the reference study (free and fixed): out/botero_romo_free.compare.md and plots.
+build/slidelab compare scenarios/botero_romo_free.yaml scenarios/botero_romo_fixed.yaml --out out
