@@ -1,3 +1,4 @@
 slidelab_add_test(table_motion_test table_motion_test.cc)
 slidelab_add_test(compare_metrics_test compare_metrics_test.cc)
 slidelab_add_test(compare_verdicts_test compare_verdicts_test.cc)
+slidelab_add_test(compare_section_test compare_section_test.cc)
