@@ -18,7 +18,7 @@ struct Series {
   std::string label;
   std::string data;  // path of the data file
   bool reference = false;
-  std::string dash = "solid";  // gnuplot dash type
+  std::string dash = "1";      // gnuplot dash type: 1 solid, 2 dashes, 3 dots, 4 dash-dot, 5 dash-dot-dot
   bool light = false;          // the engine's colour blended half-way to white (a second scenario)
 };
 
@@ -105,7 +105,7 @@ std::string Curves(const std::vector<Series>& series, const std::string& y, cons
   std::string out;
   for (const auto& s : series) {
     out += fmt::format("{}'{}' using 1:{} with lines lw {} dt {} lc rgb '{}' title '{}{}'", out.empty() ? "" : ", ",
-                       s.data, y, s.reference ? 2.6 : 1.3, s.dash == "solid" ? "1" : "2",
+                       s.data, y, s.reference ? 2.6 : 1.6, s.dash,
                        s.light ? Lighter(EngineColour(s.engine)) : EngineColour(s.engine),
                        s.label, suffix);
   }
@@ -167,7 +167,9 @@ std::vector<Series> MakeSeries(const CompareRun& run, const TemporaryFolder& fol
     s.label = outcome->engine + (outcome == reference && reference_tag ? " (reference)" : "") + label_suffix;
     s.data = folder.file(tag + "." + outcome->engine + ".dat");
     s.reference = outcome == reference;
-    s.dash = dash;
+    // The reference solid; the others each in their own dash, so that where they agree with the
+    // reference (or each other) every colour still shows along the line.
+    s.dash = dash == "engine" ? (s.reference ? "1" : EngineDash(outcome->engine)) : dash;
     WriteSeries(*outcome->result, s.data);
     series.push_back(s);
   }
@@ -198,11 +200,19 @@ std::string EngineColour(const std::string& engine) {
   return "#8c564b";
 }
 
+std::string EngineDash(const std::string& engine) {
+  if (engine == "decoupled") return "2";
+  if (engine == "newmark") return "4";
+  if (engine == "bullet") return "5";
+  if (engine == "ode") return "3";
+  return "1";
+}
+
 std::vector<PlotFile> DrawComparePlots(const CompareRun& run, const std::string& out_dir) {
   const std::filesystem::path dir(out_dir);
   std::filesystem::create_directories(dir);
   const TemporaryFolder folder(dir / (".compare-plot-" + run.scenario.name));
-  const std::vector<Series> series = MakeSeries(run, folder, run.scenario.name, "", "solid");
+  const std::vector<Series> series = MakeSeries(run, folder, run.scenario.name, "", "engine");
   const Result& reference = *run.reference_outcome()->result;
   const Window zoom = EffectiveZoom(run.zoom, reference.column("time").back());
   const std::string name = run.scenario.name;
@@ -286,8 +296,8 @@ std::vector<PlotFile> DrawScenarioOverlay(const CompareRun& first, const Compare
   };
   const CompareRun a = only(first), b = only(second);
   if (!a.reference_outcome() || !b.reference_outcome()) return {};
-  const std::vector<Series> sa = MakeSeries(a, folder, "a", first_label, "solid", false);
-  std::vector<Series> sb = MakeSeries(b, folder, "b", second_label, "dash", false);
+  const std::vector<Series> sa = MakeSeries(a, folder, "a", first_label, "1", false);
+  std::vector<Series> sb = MakeSeries(b, folder, "b", second_label, "2", false);
   for (auto& s : sb) s.light = true;
   std::vector<Series> all = sa;
   all.insert(all.end(), sb.begin(), sb.end());

@@ -13,6 +13,8 @@ bool GnuplotAvailable();
 
 // The colour (#rrggbb) of an engine, the same in every plot.
 std::string EngineColour(const std::string& engine);
+// Its dash type (gnuplot dt) when it is not the reference, which is drawn solid and thicker.
+std::string EngineDash(const std::string& engine);
 
 // DIR/<name>.compare.{sliding,base_acc,top_plate_acc,energy,zoom}.png; returns those drawn.
 // Throws std::runtime_error when gnuplot fails.
