@@ -16,7 +16,7 @@
 namespace slidelab {
 namespace {
 
-using testing_cli::FreshFolder;
+using testing_cli::TestFolder;
 using testing_cli::ReadText;
 using testing_cli::RunSlidelab;
 using testing_cli::SourcePath;
@@ -52,7 +52,8 @@ TEST_P(AgreementSuite, EnginesAgreeWithinTheFilesTolerances) {
   const std::set<std::string> judged = EnginesWithTolerances(scenario);
   ASSERT_FALSE(judged.empty()) << path << ": an agreement file must give tolerances";
 
-  const std::string out = FreshFolder("agreement_" + GetParam());
+  const TestFolder folder("agreement_" + GetParam());
+  const std::string out = folder;
   const auto run = RunSlidelab("compare '" + path + "' --engines coupled,decoupled,newmark,bullet,ode --out '" + out + "'",
                                out + "/log.txt");
   ASSERT_EQ(run.exit_code, 0) << run.output;

@@ -10,7 +10,7 @@
 namespace slidelab {
 namespace {
 
-using testing_cli::FreshFolder;
+using testing_cli::TestFolder;
 using testing_cli::Quoted;
 using testing_cli::ReadText;
 using testing_cli::RunSlidelab;
@@ -26,7 +26,8 @@ const nlohmann::json* FindEngine(const nlohmann::json& report, const std::string
 // A tolerance set on purpose far below what newmark (a rigid block) can meet against the coupled
 // flexible body: the command must exit 1 and say which tolerance failed, in both reports.
 TEST(CompareCommand, AFailedToleranceExitsOneWithItsVerdict) {
-  const std::string out = FreshFolder("compare_fail");
+  const TestFolder folder("compare_fail");
+  const std::string out = folder;
   const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/flexible_free.yaml") +
                                    "' --engines coupled,newmark --no-plots --out '" + out +
                                    "' --set compare.tolerances.newmark.nrmse_sliding_disp=0.01",
@@ -56,7 +57,8 @@ TEST(CompareCommand, AFailedToleranceExitsOneWithItsVerdict) {
 }
 
 TEST(CompareCommand, TheSameToleranceMetExitsZero) {
-  const std::string out = FreshFolder("compare_pass");
+  const TestFolder folder("compare_pass");
+  const std::string out = folder;
   // newmark's sliding NRMSE against coupled here is about 0.13 (flexible body against a rigid
   // block); 1.0 (the whole range) must pass, so only the tolerance decides the exit code.
   const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/flexible_free.yaml") +
@@ -69,7 +71,8 @@ TEST(CompareCommand, TheSameToleranceMetExitsZero) {
 }
 
 TEST(CompareCommand, AnEngineNotCompiledIsListedAsSkippedWithItsReason) {
-  const std::string out = FreshFolder("compare_skipped");
+  const TestFolder folder("compare_skipped");
+  const std::string out = folder;
   const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/rigid_stick.yaml") +
                                    "' --engines coupled,newmark,bullet,ode --no-plots --out '" + out + "'",
                                out + "/log.txt");
@@ -91,7 +94,8 @@ TEST(CompareCommand, AnEngineNotCompiledIsListedAsSkippedWithItsReason) {
 }
 
 TEST(CompareCommand, AReferenceThatIsNotCompiledExitsThree) {
-  const std::string out = FreshFolder("compare_reference");
+  const TestFolder folder("compare_reference");
+  const std::string out = folder;
   const auto engines = RunSlidelab("engines", out + "/engines.txt");
   ASSERT_EQ(engines.exit_code, 0) << engines.output;
   // Whichever physics engine this build lacks serves; in a build with both, bullet must then run
@@ -113,7 +117,8 @@ TEST(CompareCommand, AReferenceThatIsNotCompiledExitsThree) {
 }
 
 TEST(CompareCommand, BadInputExitsTwo) {
-  const std::string out = FreshFolder("compare_bad");
+  const TestFolder folder("compare_bad");
+  const std::string out = folder;
   const std::string scenario = Quoted(SourcePath("scenarios/agreement/rigid_stick.yaml"));
   const auto unknown_engine = RunSlidelab("compare " + scenario + " --engines coupled,nosuch --out '" + out + "'", out + "/1.txt");
   EXPECT_EQ(unknown_engine.exit_code, 2) << unknown_engine.output;
@@ -144,7 +149,8 @@ TEST(CompareCommand, BadInputExitsTwo) {
 }
 
 TEST(CompareCommand, RunAndCheckAcceptAScenarioWithACompareSection) {
-  const std::string out = FreshFolder("compare_section");
+  const TestFolder folder("compare_section");
+  const std::string out = folder;
   const std::string scenario = Quoted(SourcePath("scenarios/agreement/rigid_stick_slip.yaml"));
   const auto check = RunSlidelab("check " + scenario, out + "/check.txt");
   EXPECT_EQ(check.exit_code, 0) << check.output;
@@ -153,7 +159,8 @@ TEST(CompareCommand, RunAndCheckAcceptAScenarioWithACompareSection) {
 }
 
 TEST(CompareCommand, TwoScenariosAreOverlaid) {
-  const std::string out = FreshFolder("compare_two");
+  const TestFolder folder("compare_two");
+  const std::string out = folder;
   const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/flexible_free.yaml") + "' '" +
                                    SourcePath("scenarios/agreement/flexible_fixed.yaml") +
                                    "' --engines coupled,decoupled --out '" + out + "'",

@@ -2,6 +2,7 @@
 // Running the slidelab binary from a test: its exit code and where its output went.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -38,13 +39,27 @@ inline std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-// A fresh, empty folder under the test temporary folder.
-inline std::string FreshFolder(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("slidelab_" + name);
-  std::filesystem::remove_all(path);
-  std::filesystem::create_directories(path);
-  return path.string();
-}
+// A fresh, empty folder under the test temporary folder, named with the process id so that runs
+// from other worktrees at the same time do not collide. Removed at the end of a test that passed;
+// kept for inspection when it failed.
+class TestFolder {
+ public:
+  explicit TestFolder(const std::string& name)
+      : path_(std::filesystem::path(::testing::TempDir()) / ("slidelab_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TestFolder() {
+    std::error_code ignored;
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(path_, ignored);
+  }
+  TestFolder(const TestFolder&) = delete;
+  TestFolder& operator=(const TestFolder&) = delete;
+  operator std::string() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
 
 // The path in single quotes, for a shell command line.
 inline std::string Quoted(const std::string& path) {
