@@ -157,7 +157,11 @@ int Compare(const CompareOptions& options) {
     else run.plots = DrawComparePlots(run, options.out);
   }
   if (plots && runs.size() == 2) {
-    const auto overlay = DrawScenarioOverlay(runs[0], runs[1], options.out);
+    // The sliding body first (solid), the fixed one against it, whichever order they were given in.
+    const bool swap = runs[0].scenario.interface.condition == InterfaceCondition::kFixed &&
+                      runs[1].scenario.interface.condition == InterfaceCondition::kFree;
+    const auto overlay = swap ? DrawScenarioOverlay(runs[1], runs[0], options.out)
+                              : DrawScenarioOverlay(runs[0], runs[1], options.out);
     for (auto& run : runs) run.plots.insert(run.plots.end(), overlay.begin(), overlay.end());
   }
   if (!plots && !options.no_plots) std::cerr << "slidelab: warning: gnuplot not installed; no plots drawn\n";
