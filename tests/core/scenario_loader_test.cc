@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/scenario_sections.h"
+#include "engines/engine_registry.h"
 #include "tests/support/test_scenarios.h"
 
 namespace slidelab {
@@ -162,6 +163,7 @@ TEST(ScenarioLoader, RegisteredSectionsAreValidatedLikeCoreKeys) {
 }
 
 TEST(ScenarioLoader, TheShippedScenariosLoad) {
+  EngineRegistry::Global();  // registers the engines' and compare's sections, as every command does
   for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::SourcePath("scenarios"))) {
     if (entry.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(LoadScenario(entry.path().string())) << entry.path();
