@@ -19,6 +19,17 @@ nlohmann::ordered_json ModesJson(const Scenario& scenario) {
     j["note"] = "a rigid body has no modes";
     return j;
   }
+  if (scenario.body.kind == BodyKind::kModal) {
+    const ModalBodyMode mode = ModalBodyProperties(scenario.body);
+    j["natural_frequencies_hz"] = {1.0 / mode.period_s};
+    j["periods_s"] = {mode.period_s};
+    j["mode_shapes"] = {{1.0}};
+    j["mode_shapes_note"] = "one mode of a uniform shear beam, phi(y) = sin(pi y / 2H), top = 1";
+    j["participation_factors"] = {mode.participation};
+    j["effective_modal_mass_ratios"] = {mode.participation * mode.total_participation};
+    j["effective_modal_mass_note"] = "fraction of the sliding mass, (L / M_q) (L / M_t) = 8 / pi^2";
+    return j;
+  }
   const Modes modes = ComputeModes(body.node_mass, body.stiffness);
   j["natural_frequencies_hz"] = ToVector(modes.frequency_hz);
   j["periods_s"] = ToVector(modes.period_s);
@@ -39,6 +50,13 @@ void PrintModes(const Scenario& scenario, std::ostream& out) {
   const BodyModel body = BuildBodyModel(scenario.body);
   if (body.size() == 0) {
     out << "modes: none (rigid body)\n";
+    return;
+  }
+  if (scenario.body.kind == BodyKind::kModal) {
+    const ModalBodyMode mode = ModalBodyProperties(scenario.body);
+    out << fmt::format("modal body of {}: one mode of a uniform shear beam, T = 4 H / Vs = {:.5f} s ({:.4f} Hz), "
+                       "L/M = 4/pi = {:.4f}, L/M_total = 2/pi = {:.4f}\n",
+                       scenario.name, mode.period_s, 1.0 / mode.period_s, mode.participation, mode.total_participation);
     return;
   }
   const Modes modes = ComputeModes(body.node_mass, body.stiffness);

@@ -47,8 +47,7 @@ int Run(const RunOptions& options) {
           PlotResult(result, png);
           std::cerr << "wrote " << png << "\n";
         }
-        runs.push_back({scenario.name, engine_name, summary, result.scenario.body.kind == BodyKind::kLumped
-                                                               ? static_cast<int>(scenario.body.plates.size()) : 0});
+        runs.push_back({scenario.name, engine_name, summary, scenario.body.node_count()});
       } catch (const UnsupportedError& error) {
         // Skipped with its reason, never replaced by another engine; the others still run.
         std::cerr << "slidelab: skipped: " << error.what() << "\n";

@@ -110,21 +110,59 @@ Eigen::MatrixXd DampingMatrix(const Damping& damping, const Eigen::VectorXd& nod
 
 }  // namespace
 
-BodyModel BuildBodyModel(const Body& body) {
+BodyModel RigidBodyModel(double mass) {
   BodyModel model;
-  model.base_mass = body.base.mass;
+  model.base_mass = mass;
+  model.total_mass_kg = mass;
+  model.node_mass.resize(0);
+  model.mass.resize(0, 0);
+  model.coupling.resize(0);
+  model.heights.resize(0);
+  model.stiffness.resize(0, 0);
+  model.damping.resize(0, 0);
+  return model;
+}
+
+ModalBodyMode ModalBodyProperties(const Body& body) {
+  return {4.0 * body.height / body.shear_wave_velocity, 4.0 / std::numbers::pi, 2.0 / std::numbers::pi};
+}
+
+namespace {
+
+// A uniform shear beam's first mode, phi(y) = sin(pi y / 2H) (top = 1): M_q = M_t / 2,
+// L = 2 M_t / pi, K_q = w^2 M_q and C_q = 2 zeta w M_q.
+BodyModel ModalBodyModel(const Body& body) {
+  BodyModel model = RigidBodyModel(body.mass);
+  model.base_mass = 0.0;
+  const double modal_mass = body.mass / 2.0;
+  const double omega = 2.0 * std::numbers::pi / ModalBodyProperties(body).period_s;
+  model.node_mass = Eigen::VectorXd::Constant(1, modal_mass);
+  model.mass = Eigen::MatrixXd::Constant(1, 1, modal_mass);
+  model.coupling = Eigen::VectorXd::Constant(1, 2.0 * body.mass / std::numbers::pi);
+  model.heights = Eigen::VectorXd::Constant(1, body.height);
+  model.stiffness = Eigen::MatrixXd::Constant(1, 1, omega * omega * modal_mass);
+  model.damping = Eigen::MatrixXd::Constant(1, 1, 2.0 * body.damping.ratio * omega * modal_mass);
+  return model;
+}
+
+}  // namespace
+
+BodyModel BuildBodyModel(const Body& body) {
+  if (body.kind == BodyKind::kModal) return ModalBodyModel(body);
   const int n = body.kind == BodyKind::kLumped ? static_cast<int>(body.plates.size()) : 0;
+  double total = body.base.mass;
+  for (int i = 0; i < n; ++i) total += body.plates[i].mass;
+  BodyModel model = RigidBodyModel(total);
+  model.base_mass = body.base.mass;
+  if (n == 0) return model;
   model.node_mass.resize(n);
   model.heights.resize(n);
   for (int i = 0; i < n; ++i) {
     model.node_mass[i] = body.plates[i].mass;
     model.heights[i] = body.plates[i].height;
   }
-  if (n == 0) {
-    model.stiffness.resize(0, 0);
-    model.damping.resize(0, 0);
-    return model;
-  }
+  model.mass = model.node_mass.asDiagonal();
+  model.coupling = model.node_mass;
   const double rod_inertia = std::numbers::pi * std::pow(body.rods.diameter, 4) / 64.0;  // m^4, one rod
   if (body.stiffness == StiffnessModel::kCantilever) {
     model.stiffness = CantileverStiffness(model.heights, body.rods.count * body.rods.youngs_modulus * rod_inertia);

@@ -9,9 +9,17 @@
 
 namespace slidelab {
 
+// The equations every native formulation solves (DESIGN.md), in the general form
+//   mass u'' + damping u' + stiffness u = -coupling (a_g + s'' - g_x),
+//   total_mass (a_g + s'') + coupling^T u'' = F + total_mass g_x.
+// A lumped body has mass = diag(m_i) and coupling = M 1; a modal body one generalised coordinate
+// (the top's displacement) with its modal mass and participation L (Rathje and Bray 2000).
 struct BodyModel {
-  double base_mass = 0.0;      // kg
-  Eigen::VectorXd node_mass;   // kg, plates bottom to top
+  double base_mass = 0.0;      // kg (a modal body has no separate base: 0)
+  double total_mass_kg = 0.0;  // kg, M_t
+  Eigen::VectorXd node_mass;   // kg, plates bottom to top (modal: the generalised mass)
+  Eigen::MatrixXd mass;        // kg, the mass matrix of the nodes
+  Eigen::VectorXd coupling;    // kg, M 1 (modal: L = int rho phi)
   Eigen::VectorXd heights;     // m, plate centres above the rods' clamp (the base top)
   Eigen::MatrixXd stiffness;   // N/m
   Eigen::MatrixXd damping;     // N s/m
@@ -19,7 +27,7 @@ struct BodyModel {
   // elastic forces (0 when the body has no rods).
   double rod_stress_per_moment = 0.0;
   int size() const { return static_cast<int>(node_mass.size()); }
-  double total_mass() const { return base_mass + node_mass.sum(); }
+  double total_mass() const { return total_mass_kg; }
 };
 
 struct Modes {
@@ -38,5 +46,15 @@ Modes ComputeModes(const Eigen::VectorXd& node_mass, const Eigen::MatrixXd& stif
 
 // The body of a scenario (a rigid body gives an empty model with its base mass).
 BodyModel BuildBodyModel(const Body& body);
+// A rigid block of mass `mass`: no nodes.
+BodyModel RigidBodyModel(double mass);
+
+// The modal body's one mode: T = 4 H / Vs, participation L / M_q = 4 / pi, L / M_t = 2 / pi.
+struct ModalBodyMode {
+  double period_s = 0.0;
+  double participation = 0.0;        // L / M_q
+  double total_participation = 0.0;  // L / M_t
+};
+ModalBodyMode ModalBodyProperties(const Body& body);
 
 }  // namespace slidelab

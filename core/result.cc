@@ -84,8 +84,7 @@ Result MakeResult(const std::string& engine, const Scenario& scenario) {
   Result result;
   result.engine = engine;
   result.scenario = scenario;
-  const int plates = scenario.body.kind == BodyKind::kLumped ? static_cast<int>(scenario.body.plates.size()) : 0;
-  result.channels = StandardChannels(plates);
+  result.channels = StandardChannels(scenario.body.node_count());
   result.columns.resize(result.channels.size());
   return result;
 }

@@ -8,6 +8,7 @@ namespace slidelab {
 double Scenario::incline_rad() const { return interface.incline_deg * std::numbers::pi / 180.0; }
 
 double Scenario::total_mass() const {
+  if (body.kind == BodyKind::kModal) return body.mass;
   double mass = body.base.mass;
   for (const auto& plate : body.plates) mass += plate.mass;
   return mass;

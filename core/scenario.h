@@ -14,7 +14,7 @@ namespace slidelab {
 // Standard gravity, m/s^2 (DESIGN.md).
 inline constexpr double kStandardGravity = 9.80665;
 
-enum class BodyKind { kRigid, kLumped };
+enum class BodyKind { kRigid, kLumped, kModal };
 enum class StiffnessModel { kCantilever, kShear };
 enum class DampingKind { kRayleigh, kModal };
 enum class InterfaceCondition { kFree, kFixed };
@@ -51,12 +51,20 @@ struct Damping {
 
 struct Body {
   BodyKind kind = BodyKind::kRigid;
-  BaseBlock base;
+  BaseBlock base;                                  // rigid and lumped
+  // Modal: the sliding mass of a slope as a one-mode uniform shear beam (Rathje and Bray 2000).
+  double mass = 0.0;                 // kg, total sliding mass (results but energies do not depend on it)
+  double height = 0.0;               // m, H
+  double shear_wave_velocity = 0.0;  // m/s, Vs; period T = 4 H / Vs
   std::vector<Plate> plates;                       // bottom to top; empty for a rigid body
   Rods rods;                                       // required by the cantilever model
   StiffnessModel stiffness = StiffnessModel::kCantilever;
   std::vector<double> springs;                     // N/m, shear model: base-plate1, plate1-plate2, ...
   Damping damping;
+  // The flexible nodes that get channels: the plates, or the modal body's top (reported as plate1).
+  int node_count() const {
+    return kind == BodyKind::kLumped ? static_cast<int>(plates.size()) : kind == BodyKind::kModal ? 1 : 0;
+  }
 };
 
 struct Friction {
@@ -73,6 +81,10 @@ struct Interface {
   double incline_deg = 0.0;  // degrees; x runs downslope
   SlidingDirection sliding = SlidingDirection::kTwoWay;
   Friction friction;
+  // When the file gives interface.yield_acceleration_g instead of friction: ky in g, and the
+  // Coulomb mu_s = mu_k = (ky + sin(theta)) / cos(theta) derived from it (DESIGN.md).
+  double yield_acceleration_g = 0.0;
+  bool yield_given = false;
 };
 
 struct SineExcitation {

@@ -28,14 +28,16 @@ Json Options(const OptionMap& options) {
   return out;
 }
 
-}  // namespace
-
-Json ScenarioToJson(const Scenario& scenario) {
-  Json j;
-  j["name"] = scenario.name;
-  j["description"] = scenario.description;
-  const Body& body = scenario.body;
+Json BodyJson(const Body& body) {
   Json b;
+  if (body.kind == BodyKind::kModal) {
+    b["kind"] = "modal";
+    b["mass"] = body.mass;
+    b["height"] = body.height;
+    b["shear_wave_velocity"] = body.shear_wave_velocity;
+    b["damping"] = {{"ratio", body.damping.ratio}};
+    return b;
+  }
   b["kind"] = body.kind == BodyKind::kRigid ? "rigid" : "lumped";
   b["base"] = {{"mass", body.base.mass}, {"size", {body.base.size[0], body.base.size[1], body.base.size[2]}}};
   if (body.kind == BodyKind::kLumped) {
@@ -52,7 +54,16 @@ Json ScenarioToJson(const Scenario& scenario) {
     b["rods"] = {{"count", body.rods.count}, {"diameter", body.rods.diameter},
                  {"youngs_modulus", body.rods.youngs_modulus}, {"spacing", body.rods.spacing}};
   }
-  j["body"] = b;
+  return b;
+}
+
+}  // namespace
+
+Json ScenarioToJson(const Scenario& scenario) {
+  Json j;
+  j["name"] = scenario.name;
+  j["description"] = scenario.description;
+  j["body"] = BodyJson(scenario.body);
 
   const Interface& in = scenario.interface;
   Json i;

@@ -74,8 +74,40 @@ void ApplyOverride(YAML::Node root, const Override& override_value) {
   }
 }
 
+// The sliding mass of a slope as one mode of a uniform shear beam: height, Vs and damping.
+void ReadModalBody(MappingReader& body_in, Body* body) {
+  body->height = body_in.number("height");
+  body_in.require(body->height > 0, "height", "must be > 0 m", body->height);
+  body->shear_wave_velocity = body_in.number("shear_wave_velocity");
+  body_in.require(body->shear_wave_velocity > 0, "shear_wave_velocity", "must be > 0 m/s", body->shear_wave_velocity);
+  body->mass = body_in.number("mass", 1000.0);
+  body_in.require(body->mass > 0, "mass", "must be > 0 kg", body->mass);
+  MappingReader damping = body_in.child("damping");
+  body->damping.kind = DampingKind::kModal;
+  body->damping.ratio = damping.number("ratio", 0.0);
+  damping.require(body->damping.ratio >= 0 && body->damping.ratio < 1, "ratio", "must be in [0, 1) (fraction of critical)",
+                  body->damping.ratio);
+  damping.reject_unknown();
+  // A base block is optional (it only sizes a drawing); plates, rods and springs are for lumped bodies.
+  if (body_in.has("base")) {
+    MappingReader base = body_in.child("base");
+    const std::vector<double> size = base.numbers("size");
+    if (size.size() == 3) body->base.size = {size[0], size[1], size[2]};
+    base.reject_unknown();
+  }
+  for (const char* key : {"plates", "rods", "stiffness", "springs"}) {
+    if (body_in.has(key)) body_in.fail(key, "is for body.kind lumped; a modal body has height, shear_wave_velocity and damping", "a value");
+  }
+  body_in.reject_unknown();
+}
+
 void ReadBody(MappingReader body_in, Body* body) {
-  body->kind = body_in.choice<BodyKind>("kind", {{"rigid", BodyKind::kRigid}, {"lumped", BodyKind::kLumped}});
+  body->kind = body_in.choice<BodyKind>(
+      "kind", {{"rigid", BodyKind::kRigid}, {"lumped", BodyKind::kLumped}, {"modal", BodyKind::kModal}});
+  if (body->kind == BodyKind::kModal) {
+    ReadModalBody(body_in, body);
+    return;
+  }
   MappingReader base = body_in.child("base", true);
   body->base.mass = base.number("mass");
   base.require(body->base.mass > 0, "mass", "must be > 0 kg", body->base.mass);
@@ -187,9 +219,23 @@ void ReadInterface(MappingReader interface_in, Interface* interface) {
   interface->sliding = interface_in.choice<SlidingDirection>(
       "sliding", {{"two-way", SlidingDirection::kTwoWay}, {"downslope-only", SlidingDirection::kDownslopeOnly}},
       SlidingDirection::kTwoWay);
-  const bool friction_required = interface->condition == InterfaceCondition::kFree;
-  if (interface_in.has("friction") || friction_required) {
-    ReadFriction(interface_in.child("friction", friction_required), &interface->friction);
+  if (interface_in.has("yield_acceleration_g")) {
+    // ky replaces the friction coefficients: mu = (ky + sin(theta)) / cos(theta), Coulomb, mu_s = mu_k.
+    if (interface_in.has("friction")) {
+      interface_in.fail("yield_acceleration_g", "replaces interface.friction: give one of them", "both");
+    }
+    interface->yield_given = true;
+    interface->yield_acceleration_g = interface_in.number("yield_acceleration_g");
+    interface_in.require(interface->yield_acceleration_g >= 0, "yield_acceleration_g", "must be >= 0 (in g)",
+                         interface->yield_acceleration_g);
+    const double theta = interface->incline_deg * 3.14159265358979323846 / 180.0;
+    const double mu = (interface->yield_acceleration_g + std::sin(theta)) / std::cos(theta);
+    interface->friction = {FrictionLaw::kCoulomb, mu, mu, 0.0, 0.0, 0.0};
+  } else {
+    const bool friction_required = interface->condition == InterfaceCondition::kFree;
+    if (interface_in.has("friction") || friction_required) {
+      ReadFriction(interface_in.child("friction", friction_required), &interface->friction);
+    }
   }
   interface_in.reject_unknown();
 }

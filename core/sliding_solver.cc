@@ -90,13 +90,14 @@ class Solver {
   Result* result_;
   ChannelLayout layout_;
   int n_ = 0;
-  double m0_ = 0.0, mt_ = 0.0, gx_ = 0.0, normal_ = 0.0, mu_stick_ = 0.0;
-  Eigen::VectorXd m_;  // plate masses
+  double mt_ = 0.0, gx_ = 0.0, normal_ = 0.0, mu_stick_ = 0.0;
+  Eigen::VectorXd m_;       // coupling of the nodes to the base's motion, M 1 (modal: L)
+  Eigen::MatrixXd mass_;    // mass matrix of the nodes
   Eigen::RowVectorXd stiffness_sum_, damping_sum_;  // 1^T K and 1^T C: the shear V = 1^T(K u + C u')
   Eigen::RowVectorXd moment_row_;                   // h^T K: overturning moment of the elastic forces
 
   std::optional<LinearResponse> stick_, slip_;
-  Eigen::RowVectorXcd stick_shear_, slip_mass_u_, slip_mass_v_;
+  Eigen::RowVectorXcd stick_mass_v_, slip_mass_u_, slip_mass_v_;  // m^T u, m^T u' as modal rows
   // Coefficients of the regular step, per phase (events in between leave them valid), and of the
   // last odd-length step.
   mutable LinearResponse::StepCoefficients cached_stick_, cached_slip_, scratch_coefficients_;
@@ -120,33 +121,31 @@ class Solver {
 Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverSettings& settings, Result* result)
     : problem_(problem), table_(table), settings_(settings), result_(result), layout_(problem.body.size()) {
   n_ = problem.body.size();
-  m0_ = problem.body.base_mass;
   mt_ = problem.body.total_mass();
   gx_ = problem.gravity_along;
   normal_ = problem.normal_force;
   mu_stick_ = StickingCoefficient(problem.friction);
-  m_ = problem.body.node_mass;
+  m_ = problem.body.coupling;
+  mass_ = problem.body.mass;
   use_integrator_ = !problem.fixed_base && problem.friction.law == FrictionLaw::kVelocityDependent;
   if (n_ > 0) {
     segmented_ = dynamic_cast<const TableMotion*>(&table);
     if (!segmented_) throw std::logic_error("a flexible body needs a segmented TableMotion");
-    const Eigen::MatrixXd mass = m_.asDiagonal();
     const Eigen::MatrixXd& k = problem.body.stiffness;
     const Eigen::MatrixXd& c = problem.body.damping;
-    // Stick: M u'' + C u' + K u = -M 1 (a_g - g_x). Slip: (M - M11^TM/M_t) u'' + C u' + K u = -M 1 F / M_t.
-    stick_.emplace(mass, c, k, -m_);
-    slip_.emplace(mass - m_ * m_.transpose() / mt_, c, k, -m_ / mt_);
+    // Stick: M u'' + C u' + K u = -m (a_g - g_x). Slip: (M - m m^T / M_t) u'' + C u' + K u = -m F / M_t,
+    // m the coupling (M 1 for plates).
+    stick_.emplace(mass_, c, k, -m_);
+    slip_.emplace(mass_ - m_ * m_.transpose() / mt_, c, k, -m_ / mt_);
     const Eigen::RowVectorXd ones = Eigen::RowVectorXd::Ones(n_);
     stiffness_sum_ = ones * k;
     damping_sum_ = ones * c;
     moment_row_ = problem.body.heights.transpose() * k;
-    Eigen::RowVectorXd shear(2 * n_);
-    shear << stiffness_sum_, damping_sum_;
-    stick_shear_ = stick_->ModalRow(shear);
     Eigen::RowVectorXd mass_u = Eigen::RowVectorXd::Zero(2 * n_);
     Eigen::RowVectorXd mass_v = Eigen::RowVectorXd::Zero(2 * n_);
     mass_u.head(n_) = m_.transpose();
     mass_v.tail(n_) = m_.transpose();
+    stick_mass_v_ = stick_->ModalRow(mass_v);
     slip_mass_u_ = slip_->ModalRow(mass_u);
     slip_mass_v_ = slip_->ModalRow(mass_v);
     for (Look* look : {&look_, &next_look_}) {
@@ -232,10 +231,13 @@ void Solver::Derive(const State& state) const {
   state.derived = true;
   const TableSample& table = TableAt(state.t, state.side());
   if (phase_ == Phase::kStick) {
-    const double shear = n_ > 0 ? stick_->Project(stick_shear_, state.y) : 0.0;
-    const double shear_rate = n_ > 0 ? stick_->ProjectRate(stick_shear_, state.y, table.a - gx_) : 0.0;
-    state.required = m0_ * table.a - shear - m0_ * gx_;
-    state.required_rate = m0_ * table.jerk - shear_rate;
+    // The friction that holds the base: total momentum with s'' = 0, F = M_t (a_g - g_x) + m^T u''
+    // (for plates the same as m0 a_g - V - m0 g_x).
+    const double f = table.a - gx_;
+    const double mass_acc = n_ > 0 ? stick_->ProjectRate(stick_mass_v_, state.y, f) : 0.0;
+    const double mass_jerk = n_ > 0 ? stick_->ProjectSecondRate(stick_mass_v_, state.y, f, table.jerk) : 0.0;
+    state.required = mt_ * f + mass_acc;
+    state.required_rate = mt_ * table.jerk + mass_jerk;
     state.sliding_acc = 0.0;
   } else {
     const double mass_acc = n_ > 0 ? slip_->ProjectRate(slip_mass_v_, state.y, slip_force_) : 0.0;
@@ -481,13 +483,15 @@ void Solver::AppendRow() {
   r[layout_.sliding_disp] = s.s;
   r[layout_.sliding_vel] = s.sv;
   r[layout_.base_acc] = base_acc;
-  double kinetic = 0.5 * m0_ * (table.v + s.sv) * (table.v + s.sv);
+  // Kinetic energy in the absolute frame, W the base's speed: M_t W^2 / 2 + W m^T u' + u'^T M u' / 2.
+  const double base_speed = table.v + s.sv;
+  double kinetic = 0.5 * mt_ * base_speed * base_speed;
   double strain = 0.0, moment = 0.0, mass_u = 0.0;
   for (int i = 0; i < n_; ++i) {
     r[layout_.plate_acc(i)] = base_acc + look.acc[i];
     r[layout_.plate_disp(i)] = look.u[i];
-    const double speed = table.v + s.sv + look.v[i];
-    kinetic += 0.5 * m_[i] * speed * speed;
+    kinetic += base_speed * m_[i] * look.v[i];
+    for (int j = 0; j < n_; ++j) kinetic += 0.5 * look.v[i] * mass_(i, j) * look.v[j];
     mass_u += m_[i] * look.u[i];
   }
   if (n_ > 0) {

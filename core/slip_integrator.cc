@@ -14,9 +14,9 @@ SlipIntegrator::SlipIntegrator(const SlidingProblem& problem, const Motion& tabl
   mt_ = problem.body.total_mass();
   gx_ = problem.gravity_along;
   normal_ = problem.normal_force;
-  m_ = problem.body.node_mass;
+  m_ = problem.body.coupling;
   if (n_ > 0) {
-    const Eigen::MatrixXd slip_mass = Eigen::MatrixXd(m_.asDiagonal()) - m_ * m_.transpose() / mt_;
+    const Eigen::MatrixXd slip_mass = problem.body.mass - m_ * m_.transpose() / mt_;
     slip_mass_inverse_ = slip_mass.inverse();
   }
 }

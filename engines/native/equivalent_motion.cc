@@ -9,21 +9,21 @@ namespace slidelab {
 
 EquivalentMotion::EquivalentMotion(const BodyModel& body, const TableMotion& table, double gravity_along, double step)
     : table_(table),
-      response_(Eigen::MatrixXd(body.node_mass.asDiagonal()), body.damping, body.stiffness, -body.node_mass),
+      response_(body.mass, body.damping, body.stiffness, -body.coupling),
       total_mass_(body.total_mass()),
       gravity_along_(gravity_along) {
   const int n = body.size();
   Eigen::RowVectorXd mass_u = Eigen::RowVectorXd::Zero(2 * n);
   Eigen::RowVectorXd mass_v = Eigen::RowVectorXd::Zero(2 * n);
-  mass_u.head(n) = body.node_mass.transpose();
-  mass_v.tail(n) = body.node_mass.transpose();
+  mass_u.head(n) = body.coupling.transpose();
+  mass_v.tail(n) = body.coupling.transpose();
   mass_u_ = response_.ModalRow(mass_u);
   mass_v_ = response_.ModalRow(mass_v);
 
   // The fixed-base response from rest in static equilibrium under gravity along the plane.
-  const Eigen::VectorXd u0 = body.stiffness.ldlt().solve(body.node_mass * gravity_along);
+  const Eigen::VectorXd u0 = body.stiffness.ldlt().solve(body.coupling * gravity_along);
   LinearResponse::ComplexVector y = response_.ToModal(u0, Eigen::VectorXd::Zero(n));
-  initial_mass_u_ = body.node_mass.dot(u0);
+  initial_mass_u_ = body.coupling.dot(u0);
   const double end = table.end_time();
   std::vector<double> grid;
   for (long k = 0; static_cast<double>(k) * step < end; ++k) grid.push_back(static_cast<double>(k) * step);

@@ -17,13 +17,7 @@ SlidingProblem NativeProblem(const Scenario& scenario) {
 
 SlidingProblem RigidProblem(const Scenario& scenario) {
   SlidingProblem problem = NativeProblem(scenario);
-  BodyModel rigid;
-  rigid.base_mass = scenario.total_mass();
-  rigid.node_mass.resize(0);
-  rigid.heights.resize(0);
-  rigid.stiffness.resize(0, 0);
-  rigid.damping.resize(0, 0);
-  problem.body = rigid;
+  problem.body = RigidBodyModel(scenario.total_mass());
   return problem;
 }
 

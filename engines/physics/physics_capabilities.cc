@@ -12,6 +12,10 @@ std::optional<std::string> PhysicsEngineCannotRun(const std::string& engine, con
     return "downslope-only sliding (interface.sliding: downslope-only) cannot be imposed on the " + engine +
            " engine's two-way contact; use a native engine";
   }
+  if (scenario.body.kind == BodyKind::kModal) {
+    return "a modal body (body.kind: modal, a slope's one-mode shear beam) has no bodies and joints for the " + engine +
+           " engine to build; use a native engine (decoupled or coupled)";
+  }
   if (scenario.body.kind == BodyKind::kLumped && scenario.body.plates.empty()) {
     return "a lumped body needs at least one plate for the " + engine + " engine";
   }

@@ -150,7 +150,7 @@ TEST(ScenarioLoader, DurationCutsARecord) {
 
 TEST(ScenarioLoader, RegisteredSectionsAreValidatedLikeCoreKeys) {
   ScenarioSections::Global().Register({"engines.testengine", "a test section",
-                                       {{"step", 1e-4, "s", {}, 1e-6, 1e-2}, {"mode", std::string("fast"), "", {"fast", "exact"}}}});
+                                       {{"step", 1e-4, "s", {}, 1e-6, 1e-2}, {"mode", std::string("fast"), "", {"fast", "exact"}, std::nullopt, std::nullopt}}});
   const Scenario s = Load(std::string(kValid) + "engines:\n  testengine: {step: 0.001, mode: exact}\n");
   EXPECT_DOUBLE_EQ(SectionNumber(s, "engines.testengine", "step"), 0.001);
   EXPECT_EQ(SectionText(s, "engines.testengine", "mode"), "exact");
