@@ -9,6 +9,7 @@ add_library(slidelab_core
   linear_response.cc
   record_reader.cc
   rigid_block_kernel.cc
+  slammer_scheme.cc
   result.cc
   result_writer.cc
   scenario.cc

@@ -24,6 +24,7 @@ enum class ExcitationKind { kSine, kPulse, kRecord };
 enum class PulseShape { kRectangular, kSine };
 enum class RecordFormat { kColumn, kAt2, kCsv };
 enum class RecordUnits { kG, kMetersPerSecondSquared };
+enum class IntegrationScheme { kExact, kSlammer };
 
 struct BaseBlock {
   double mass = 0.0;                      // kg
@@ -125,6 +126,9 @@ struct Excitation {
 struct Simulation {
   double output_dt = 0.001;  // s, time step of the output rows
   double tolerance = 1e-9;   // relative error control of the integrator, where it has one
+  // exact: phases in closed form, events located; slammer: SLAMMER's own steps at the record's dt,
+  // for users who must match its numbers (docs/formulations.md).
+  IntegrationScheme scheme = IntegrationScheme::kExact;
 };
 
 // A value of an extension section key (engines.<name>.*, compare.*): see scenario_sections.h.

@@ -101,7 +101,8 @@ Json ScenarioToJson(const Scenario& scenario) {
     }
   }
   j["excitation"] = e;
-  j["simulation"] = {{"output_dt", scenario.simulation.output_dt}, {"tolerance", scenario.simulation.tolerance}};
+  j["simulation"] = {{"output_dt", scenario.simulation.output_dt}, {"tolerance", scenario.simulation.tolerance},
+                     {"scheme", scenario.simulation.scheme == IntegrationScheme::kExact ? "exact" : "slammer"}};
   Json engines = Json::object();
   for (const auto& [path, options] : scenario.sections) {
     if (path.rfind("engines.", 0) == 0) engines[path.substr(8)] = Options(options);

@@ -319,6 +319,8 @@ void ReadSimulation(MappingReader in, Simulation* simulation) {
   in.require(simulation->output_dt > 0, "output_dt", "must be > 0 s", simulation->output_dt);
   simulation->tolerance = in.number("tolerance", simulation->tolerance);
   in.require(simulation->tolerance > 0 && simulation->tolerance < 1, "tolerance", "must be in (0, 1)", simulation->tolerance);
+  simulation->scheme = in.choice<IntegrationScheme>(
+      "scheme", {{"exact", IntegrationScheme::kExact}, {"slammer", IntegrationScheme::kSlammer}}, IntegrationScheme::kExact);
   in.reject_unknown();
 }
 

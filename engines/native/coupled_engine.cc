@@ -12,7 +12,13 @@ class CoupledEngine : public Engine {
   std::string description() const override {
     return "base and flexible body solved together (Botero and Romo's formulation), exact stick/slip phases";
   }
-  std::optional<std::string> CannotRun(const Scenario&) const override { return std::nullopt; }
+  std::optional<std::string> CannotRun(const Scenario& scenario) const override {
+    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
+      return std::string("simulation.scheme slammer is implemented for the newmark engine only so far; ") +
+             "use scheme exact for " + name();
+    }
+    return std::nullopt;
+  }
 
  protected:
   Result DoRun(const Scenario& scenario) const override {

@@ -1,6 +1,7 @@
 // newmark: the body taken as one rigid block of its total mass (Newmark 1965).
 #include "engines/native/native_engines.h"
 #include "engines/native/native_problem.h"
+#include "engines/native/slammer_newmark.h"
 
 namespace slidelab {
 
@@ -10,10 +11,14 @@ class NewmarkEngine : public Engine {
  public:
   std::string name() const override { return "newmark"; }
   std::string description() const override { return "the body as one rigid block of its total mass (Newmark)"; }
-  std::optional<std::string> CannotRun(const Scenario&) const override { return std::nullopt; }
+  std::optional<std::string> CannotRun(const Scenario& scenario) const override {
+    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerSchemeCannotRun(scenario);
+    return std::nullopt;
+  }
 
  protected:
   Result DoRun(const Scenario& scenario) const override {
+    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerNewmark(name(), scenario);
     const SlidingProblem problem = RigidProblem(scenario);
     const SolverSettings settings = NativeSettings(scenario, problem.body);
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);

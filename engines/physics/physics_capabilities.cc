@@ -12,6 +12,10 @@ std::optional<std::string> PhysicsEngineCannotRun(const std::string& engine, con
     return "downslope-only sliding (interface.sliding: downslope-only) cannot be imposed on the " + engine +
            " engine's two-way contact; use a native engine";
   }
+  if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
+    return "simulation.scheme slammer is a native formulation's scheme (SLAMMER's steps); the " + engine +
+           " engine steps with its own integrator: use scheme exact, or the newmark engine";
+  }
   if (scenario.body.kind == BodyKind::kModal) {
     return "a modal body (body.kind: modal, a slope's one-mode shear beam) has no bodies and joints for the " + engine +
            " engine to build; use a native engine (decoupled or coupled)";
