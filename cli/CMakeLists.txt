@@ -3,6 +3,7 @@ add_library(slidelab_cli_lib
   compare_command.cc
   compare_plots.cc
   compare_report.cc
+  compare_run.cc
   engines_command.cc
   modes_command.cc
   modes_report.cc

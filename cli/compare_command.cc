@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/compare_plots.h"
 #include "cli/compare_report.h"
+#include "cli/compare_run.h"
 #include "core/error.h"
 #include "core/result_writer.h"
 #include "core/scenario_loader.h"
@@ -24,29 +25,6 @@ struct CompareOptions {
   ScenarioOptions scenario;
 };
 
-EngineOutcome RunEngine(const Scenario& scenario, const std::string& engine_name, const std::string& out_dir) {
-  EngineOutcome outcome;
-  outcome.engine = engine_name;
-  try {
-    const Engine& engine = EngineRegistry::Global().Get(engine_name);
-    Result result = engine.Run(scenario);
-    outcome.summary = Summarize(result);
-    const WrittenFiles files = WriteResult(result, *outcome.summary, out_dir);
-    outcome.csv = files.csv;
-    outcome.json = files.json;
-    outcome.result = std::move(result);
-    outcome.status = EngineStatus::kRan;
-  } catch (const UnsupportedError& error) {
-    // Skipped with its reason, never replaced by another engine.
-    outcome.status = EngineStatus::kSkipped;
-    outcome.reason = error.what();
-  } catch (const RunError& error) {
-    outcome.status = EngineStatus::kRunFailed;
-    outcome.reason = error.what();
-  }
-  return outcome;
-}
-
 // compare.tolerances.<engine>.* must name a known engine: a misspelt one would be silently unused.
 void CheckToleranceEngines(const Scenario& scenario) {
   const auto section = scenario.sections.find("compare");
@@ -63,50 +41,6 @@ void CheckToleranceEngines(const Scenario& scenario) {
                        "' (known engines: " + known + ")");
     }
   }
-}
-
-CompareRun CompareScenario(const Scenario& scenario, const CompareOptions& options,
-                           const std::vector<std::string>& listed) {
-  CompareRun run;
-  run.scenario = scenario;
-  run.reference = options.reference.empty() ? SectionText(scenario, "compare", "reference") : options.reference;
-  if (!EngineRegistry::Global().known(run.reference)) {
-    throw InputError((options.reference.empty() ? scenario.source_file + ": compare.reference" : std::string("--reference")) +
-                     ": unknown engine '" + run.reference + "'");
-  }
-  run.settings = CompareSettingsOf(scenario);
-  run.zoom = ZoomWindowOf(scenario);
-  if (!(run.zoom.end > run.zoom.start)) {
-    throw InputError(scenario.source_file + ": compare.zoom_end (" + std::to_string(run.zoom.end) +
-                     ") must be after compare.zoom_start (" + std::to_string(run.zoom.start) + ")");
-  }
-  // The reference runs first even when --engines leaves it out: everything is measured against it.
-  std::vector<std::string> engines = {run.reference};
-  for (const auto& name : listed) {
-    if (name != run.reference) engines.push_back(name);
-  }
-  for (const auto& name : engines) {
-    run.engines.push_back(RunEngine(scenario, name, options.out));
-    const EngineOutcome& outcome = run.engines.back();
-    std::cerr << scenario.name << " / " << name << ": "
-              << (outcome.status == EngineStatus::kRan ? "ran" : outcome.reason) << "\n";
-  }
-  const EngineOutcome* reference = run.reference_outcome();
-  if (reference->status != EngineStatus::kRan) {
-    bool any_ran = false;
-    for (const auto& outcome : run.engines) any_ran = any_ran || outcome.status == EngineStatus::kRan;
-    const std::string message = scenario.name + ": the reference engine " + run.reference +
-                                " did not run, so nothing can be compared (" + reference->reason + ")" +
-                                (any_ran ? "; choose another with --reference" : "; no engine could run");
-    if (reference->status == EngineStatus::kRunFailed) throw RunError(message);
-    throw UnsupportedError(message);
-  }
-  for (auto& outcome : run.engines) {
-    if (outcome.engine == run.reference || outcome.status != EngineStatus::kRan) continue;
-    outcome.metrics = CompareResults(*reference->result, *outcome.result, run.settings);
-    outcome.verdicts = Judge(MetricValues(*outcome.metrics), TolerancesFor(scenario, outcome.engine));
-  }
-  return run;
 }
 
 void PrintVerdicts(const CompareRun& run, const CompareFiles& files) {
@@ -148,7 +82,7 @@ int Compare(const CompareOptions& options) {
   }
 
   std::vector<CompareRun> runs;
-  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(scenario, options, engines));
+  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out));
 
   const bool plots = !options.no_plots && GnuplotAvailable();
   for (auto& run : runs) {

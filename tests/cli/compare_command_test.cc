@@ -5,6 +5,9 @@
 
 #include <filesystem>
 
+#include "core/error.h"
+#include "core/scenario_loader.h"
+#include "engines/engine_registry.h"
 #include "tests/testing/slidelab_process.h"
 
 namespace slidelab {
@@ -70,50 +73,56 @@ TEST(CompareCommand, TheSameToleranceMetExitsZero) {
   EXPECT_EQ(report["verdict"], "PASS");
 }
 
-TEST(CompareCommand, AnEngineNotCompiledIsListedAsSkippedWithItsReason) {
-  const TestFolder folder("compare_skipped");
-  const std::string out = folder;
-  const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/rigid_stick.yaml") +
-                                   "' --engines coupled,newmark,bullet,ode --no-plots --out '" + out + "'",
-                               out + "/log.txt");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const auto report = nlohmann::json::parse(ReadText(out + "/agreement_rigid_stick.compare.json"));
-  const std::string md = ReadText(out + "/agreement_rigid_stick.compare.md");
-  EXPECT_NE(md.find("## Skipped engines"), std::string::npos);
-  for (const std::string engine : {"bullet", "ode"}) {
-    const nlohmann::json* entry = FindEngine(report, engine);
-    ASSERT_NE(entry, nullptr) << engine;
-    // This checks the build: whichever way the engine went, the report says so with a reason.
-    if ((*entry)["status"] == "skipped") {
-      EXPECT_FALSE((*entry)["reason"].get<std::string>().empty()) << engine;
-      EXPECT_NE(md.find("- " + engine + " (skipped): "), std::string::npos) << engine;
-    } else {
-      EXPECT_EQ((*entry)["status"], "ran") << engine;
-    }
+// What the registry says an engine does with a scenario it is asked to run: the reason it refuses
+// it (CannotRun), or the reason it is not in this build. Empty when it would run.
+std::string RefusalReason(const std::string& engine, const Scenario& scenario) {
+  try {
+    return EngineRegistry::Global().Get(engine).CannotRun(scenario).value_or("");
+  } catch (const UnsupportedError& error) {
+    return error.what();
   }
 }
 
-TEST(CompareCommand, AReferenceThatIsNotCompiledExitsThree) {
+// The physics engines cannot impose downslope-only sliding (docs/engines.md): on the incline case
+// they are skipped with that reason, and the native engines are still judged. In a build without
+// an engine the reason is that it was not compiled in; either way it is skipped with its reason
+// (the not-compiled path on its own, whatever the build: compare_run_test.cc).
+TEST(CompareCommand, AnEngineThatCannotRunTheScenarioIsListedAsSkippedWithItsReason) {
+  const TestFolder folder("compare_skipped");
+  const std::string out = folder;
+  const std::string path = SourcePath("scenarios/agreement/incline_downslope.yaml");
+  EngineRegistry::Global();  // registers the compare section before the file is read
+  const Scenario scenario = LoadScenario(path);
+  const auto run = RunSlidelab("compare '" + path + "' --engines coupled,newmark,bullet,ode --no-plots --out '" + out + "'",
+                               out + "/log.txt");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = nlohmann::json::parse(ReadText(out + "/agreement_incline_downslope.compare.json"));
+  EXPECT_EQ(report["verdict"], "PASS") << run.output;
+  const std::string md = ReadText(out + "/agreement_incline_downslope.compare.md");
+  EXPECT_NE(md.find("## Skipped engines"), std::string::npos);
+  for (const std::string engine : {"bullet", "ode"}) {
+    const std::string reason = RefusalReason(engine, scenario);
+    ASSERT_FALSE(reason.empty()) << engine << " should refuse downslope-only sliding";
+    const nlohmann::json* entry = FindEngine(report, engine);
+    ASSERT_NE(entry, nullptr) << engine;
+    EXPECT_EQ((*entry)["status"], "skipped") << engine;
+    EXPECT_NE((*entry)["reason"].get<std::string>().find(reason), std::string::npos) << (*entry)["reason"];
+    EXPECT_NE(md.find("- " + engine + " (skipped): "), std::string::npos) << engine;
+  }
+}
+
+// A reference that cannot run the scenario leaves nothing to compare against: exit 3. bullet
+// refuses downslope-only sliding when compiled and is skipped as not compiled otherwise, so this
+// holds in every build (a reference not compiled on its own: compare_run_test.cc).
+TEST(CompareCommand, AReferenceThatCannotRunExitsThree) {
   const TestFolder folder("compare_reference");
   const std::string out = folder;
-  const auto engines = RunSlidelab("engines", out + "/engines.txt");
-  ASSERT_EQ(engines.exit_code, 0) << engines.output;
-  // Whichever physics engine this build lacks serves; in a build with both, bullet must then run
-  // as a reference (and exit 0): each build checks its own side of the rule.
-  std::string missing;
-  for (const std::string engine : {"bullet", "ode"}) {
-    if (missing.empty() && engines.output.find(engine + "\tnot compiled") != std::string::npos) missing = engine;
-  }
-  const std::string reference = missing.empty() ? "bullet" : missing;
-  const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/rigid_stick.yaml") + "' --engines " +
-                                   reference + ",newmark --reference " + reference + " --no-plots --out '" + out + "'",
+  const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/incline_downslope.yaml") +
+                                   "' --engines bullet,newmark --reference bullet --no-plots --out '" + out + "'",
                                out + "/log.txt");
-  if (missing.empty()) {
-    EXPECT_EQ(run.exit_code, 0) << run.output;
-    return;
-  }
   EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_NE(run.output.find("the reference engine " + missing + " did not run"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the reference engine bullet did not run"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/agreement_incline_downslope.compare.md"));
 }
 
 TEST(CompareCommand, BadInputExitsTwo) {
