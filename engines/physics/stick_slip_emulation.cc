@@ -17,17 +17,27 @@ StickSlipEmulation::StickSlipEmulation(double static_coefficient, double kinetic
 
 std::optional<Event> StickSlipEmulation::Update(double time, double friction_force, double normal_force,
                                                 double sliding_vel) {
-  if (sticking_) {
-    const bool saturated = std::abs(friction_force) >= (1.0 - kSaturationMargin) * static_coefficient_ * normal_force;
+  // Saturated at the coefficient the engine was given for the step that just ended.
+  const bool saturated = std::abs(friction_force) >= (1.0 - kSaturationMargin) * coefficient() * normal_force;
+  if (phase_ == Phase::kSticking) {
     // Moving against the friction: the friction opposes the sliding velocity.
     const bool moving = sliding_vel * friction_force < 0.0;
     if (!(saturated && moving)) return std::nullopt;
-    sticking_ = false;
+    phase_ = Phase::kSliding;
     direction_ = sliding_vel > 0.0 ? 1 : -1;
+    last_sliding_vel_ = sliding_vel;
     return Event{time, EventKind::kSlipStart, direction_};
   }
-  if (sliding_vel * direction_ > 0.0) return std::nullopt;
-  sticking_ = true;
+  const double previous_vel = last_sliding_vel_;
+  last_sliding_vel_ = sliding_vel;
+  if (sliding_vel * direction_ > 0.0 && saturated) {
+    // Still sliding. Will the velocity, changing as it did over this step, reach zero in the next one?
+    const bool stops_in_next_step = (2.0 * sliding_vel - previous_vel) * direction_ <= 0.0;
+    phase_ = stops_in_next_step ? Phase::kStopping : Phase::kSliding;
+    return std::nullopt;
+  }
+  // Zero or reversed, or the engine's contact held the base below the friction it was allowed.
+  phase_ = Phase::kSticking;
   const int ended = direction_;
   direction_ = 0;
   return Event{time, EventKind::kSlipEnd, ended};
