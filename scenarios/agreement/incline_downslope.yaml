@@ -11,12 +11,12 @@ interface:
   incline_deg: 10.0
   sliding: downslope-only
   friction: {law: coulomb, static: 0.4, kinetic: 0.4}   # yield g (0.4 cos 10 - sin 10) = 2.16 m/s2
-excitation: {kind: sine, frequency: 1.4, amplitude: 3.0, duration: 6.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
+excitation: {kind: sine, frequency: 1.4, amplitude: 3.0, duration: 4.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
 simulation: {output_dt: 0.002}   # s
 compare:
   reference: coupled
-  zoom_start: 3.0   # s
-  zoom_end: 4.1     # s
+  zoom_start: 2.0   # s, a cycle at full amplitude (between the ramps)
+  zoom_end: 3.1     # s
   tolerances:
     # Native formulations on a rigid body: the same exact block solution (see rigid_stick_slip.yaml);
     # gravity along the plane enters each the same way.
@@ -30,12 +30,6 @@ compare:
       energy_friction_rel: 1.0e-6
       energy_input_rel: 1.0e-6
     decoupled: *rigid_native
-    # Physics engines: a tilted gravity with a one-way ratchet is not native to them (the adapter
-    # must forbid upslope sliding); the ratchet accumulates, so permanent sliding is the measure:
-    # 5 % of it, events within 10 ms.
-    bullet: &rigid_physics
-      permanent_sliding_rel: 0.05
-      nrmse_sliding_disp: 0.05
-      event_shift_max: 0.01
-      energy_friction_rel: 0.05
-    ode: *rigid_physics
+    # No bullet or ode tolerances: a two-way contact cannot forbid upslope sliding, so both engines
+    # refuse this case (Engine::CannotRun, docs/engines.md) and the report lists them as skipped with
+    # that reason. Their creep on a slope with two-way sliding is measured in docs/engines.md.

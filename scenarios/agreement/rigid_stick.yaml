@@ -9,7 +9,7 @@ body:
 interface:
   condition: free
   friction: {law: coulomb, static: 0.5, kinetic: 0.5}   # yield 0.5 g = 4.90 m/s2
-excitation: {kind: sine, frequency: 2.0, amplitude: 2.0, duration: 4.0, ramp: 0.5, tail: 0.5}   # Hz, m/s2, s
+excitation: {kind: sine, frequency: 2.0, amplitude: 2.0, duration: 2.5, ramp: 0.5, tail: 0.5}   # Hz, m/s2, s
 simulation: {output_dt: 0.002}   # s
 compare:
   reference: coupled
@@ -21,8 +21,13 @@ compare:
     # (1e-16 relative) and far below anything physical.
     newmark:   {rms_sliding_disp: 1.0e-9, permanent_sliding_abs: 1.0e-9, rms_base_acc: 1.0e-9, events_unmatched: 0}
     decoupled: {rms_sliding_disp: 1.0e-9, permanent_sliding_abs: 1.0e-9, rms_base_acc: 1.0e-9, events_unmatched: 0}
-    # Physics engines: a contact that is compliant or regularised creeps a little while it sticks;
-    # 0.1 mm (1e-4 m) of creep is invisible at the scale of a sliding test. Base acceleration: 5 %
-    # of the 4 m/s2 range of the table's, 0.2 m/s2 RMS, allows contact chatter.
-    bullet: {rms_sliding_disp: 1.0e-4, permanent_sliding_abs: 1.0e-4, rms_base_acc: 0.2}
-    ode:    {rms_sliding_disp: 1.0e-4, permanent_sliding_abs: 1.0e-4, rms_base_acc: 0.2}
+    # Physics engines (measured: sliding 1e-20 m bullet, 7e-13 m ode; base acceleration 7e-6 m/s2 RMS
+    # both). Their contact is a constraint: 1e-7 m (0.1 um) is the issue's bound for ODE's compliant
+    # contact (docs/engines.md: 4.1e-11 m on a sticking block). The base acceleration, differenced over
+    # a step of the table's motion, is at most half a step off: A w h / (2 sqrt 2) = 8.9e-4 m/s2 RMS
+    # for 2 m/s2 at 2 Hz, hence 1e-3 m/s2.
+    bullet: &rigid_physics
+      rms_sliding_disp: 1.0e-7        # m
+      permanent_sliding_abs: 1.0e-7   # m
+      rms_base_acc: 1.0e-3            # m/s2
+    ode: *rigid_physics

@@ -8,12 +8,12 @@ body:
 interface:
   condition: free
   friction: {law: coulomb, static: 0.2, kinetic: 0.2}   # yield 0.2 g = 1.96 m/s2
-excitation: {kind: sine, frequency: 1.4, amplitude: 3.0, duration: 6.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
+excitation: {kind: sine, frequency: 1.4, amplitude: 3.0, duration: 4.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
 simulation: {output_dt: 0.002}   # s
 compare:
   reference: coupled
-  zoom_start: 3.0   # s
-  zoom_end: 4.1     # s
+  zoom_start: 2.0   # s, a cycle at full amplitude (between the ramps)
+  zoom_end: 3.1     # s
   tolerances:
     # Native formulations on a rigid body: the same block solved exactly (events located to the
     # solver's 1e-9 relative tolerance), so they agree to rounding of the located event times:
@@ -30,13 +30,21 @@ compare:
       energy_friction_rel: 1.0e-6
       energy_input_rel: 1.0e-6
     decoupled: *rigid_native
-    # Physics engines with a ~1 ms step: each transition smeared over a step or two (1 ms of
-    # sliding at 0.3 m/s is 0.3 mm, a few % of the 15 mm peak-to-peak), hence 5 %; events within
-    # 10 steps (0.01 s); base acceleration NRMSE 10 % for contact chatter.
+    # Physics engines, step h = 1e-4 s (measured: sliding NRMSE 2.1e-7, permanent 4.5e-9 m, events
+    # 0.20 ms bullet and 0.18 ms ode, heat 4.4e-7). mu_s = mu_k and the base sticks between slips, so
+    # each sticking phase wipes out the velocity error: what is left is each transition one step off,
+    # 1/2 da h^2 with da <= mu g + A = 5 m/s2, 2.5e-8 m, 4.5e-7 m over the 18 transitions: 1e-6 m,
+    # and 1e-4 of the 22.6 mm peak-to-peak (2.3e-6 m) for the relative ones. Base acceleration: one
+    # output row (2 ms) at each event is on the other side of its jump: NRMSE 1.4e-3 measured, 5e-3.
     bullet: &rigid_physics
-      nrmse_sliding_disp: 0.05
-      sliding_peak_to_peak_rel: 0.05
-      nrmse_base_acc: 0.10
-      event_shift_max: 0.01
-      energy_friction_rel: 0.05
+      permanent_sliding_abs: 1.0e-6       # m
+      nrmse_sliding_disp: 1.0e-4          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 1.0e-4    # 1
+      nrmse_base_acc: 5.0e-3              # 1, of the base acceleration's range
+      energy_friction_rel: 1.0e-4         # 1: the heat is mu N times the path slid
+      # s: a transition lands on the 1e-4 s step and is seen at the end of the step after it
+      # (2 steps, measured up to 0.23 ms); 5 steps leave room for a slow crossing of the yield level,
+      # far below the 20 ms of the coefficient switched a step late (fixed, docs/engines.md).
+      event_shift_max: 5.0e-4
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     ode: *rigid_physics

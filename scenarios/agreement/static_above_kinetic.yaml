@@ -10,12 +10,12 @@ body:
 interface:
   condition: free
   friction: {law: coulomb, static: 0.3, kinetic: 0.2}   # yield 2.94 m/s2, sliding against 1.96 m/s2
-excitation: {kind: sine, frequency: 1.4, amplitude: 4.0, duration: 6.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
+excitation: {kind: sine, frequency: 1.4, amplitude: 4.0, duration: 4.0, ramp: 1.0, tail: 1.0}   # Hz, m/s2, s
 simulation: {output_dt: 0.002}   # s
 compare:
   reference: coupled
-  zoom_start: 3.0   # s
-  zoom_end: 4.1     # s
+  zoom_start: 2.0   # s, a cycle at full amplitude (between the ramps)
+  zoom_end: 3.1     # s
   tolerances:
     # Native formulations on a rigid body: the same exact block solution (see rigid_stick_slip.yaml).
     newmark: &rigid_native
@@ -28,11 +28,19 @@ compare:
       energy_friction_rel: 1.0e-6
       energy_input_rel: 1.0e-6
     decoupled: *rigid_native
-    # Physics engines: how an engine switches from static to kinetic friction is where they differ
-    # most (some have one coefficient); 10 % on sliding, events within 20 ms, 10 % of the heat.
+    # Physics engines, step h = 1e-4 s (measured: permanent sliding 1.1e-5 m bullet, 2.2e-5 m ode,
+    # NRMSE 3.1e-4 / 2.5e-4, peak-to-peak 6e-5 / 1.7e-4, heat 5.8e-4 / 5.1e-4, events 0.20 / 0.18 ms).
+    # The friction drops from mu_s to mu_k when a slip starts; a start one step off changes the
+    # sliding velocity by (mu_s - mu_k) g h = 1e-4 m/s for the rest of the slip (about 0.3 s): 3e-5 m
+    # per slip, 3e-4 m over the 9 slips at worst, 0.5 % of the 61.7 mm peak-to-peak.
     bullet: &rigid_physics
-      nrmse_sliding_disp: 0.10
-      sliding_peak_to_peak_rel: 0.10
-      event_shift_max: 0.02
-      energy_friction_rel: 0.10
+      permanent_sliding_abs: 3.0e-4       # m
+      nrmse_sliding_disp: 5.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 5.0e-3    # 1
+      energy_friction_rel: 5.0e-3         # 1: mu_k N times the path slid, as uncertain as the sliding
+      # s: a transition lands on the 1e-4 s step and is seen at the end of the step after it
+      # (2 steps, measured up to 0.23 ms); 5 steps leave room for a slow crossing of the yield level,
+      # far below the 20 ms of the coefficient switched a step late (fixed, docs/engines.md).
+      event_shift_max: 5.0e-4
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     ode: *rigid_physics

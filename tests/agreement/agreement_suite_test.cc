@@ -1,7 +1,8 @@
 // The agreement suite (docs/compare.md): every scenarios/agreement/*.yaml is compared across the
 // engines, with the tolerances its compare section gives per engine. Each compiled engine the file
-// gives tolerances for must run and meet every one; an engine not compiled must be reported as
-// skipped with its reason, never as failed and never silently left out.
+// gives tolerances for must run and meet every one; an engine not compiled, or one that cannot do the
+// case (Engine::CannotRun), must be reported as skipped with its reason, never as failed and never
+// silently left out.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -68,14 +69,29 @@ TEST_P(AgreementSuite, EnginesAgreeWithinTheFilesTolerances) {
       EXPECT_NE(entry["reason"].get<std::string>().find("not compiled"), std::string::npos) << engine;
       continue;
     }
+    // An engine that cannot do the case (the physics engines and downslope-only sliding) is skipped
+    // with its own reason; the file gives it no tolerances, which could never be judged.
+    if (const auto refusal = registry.Get(engine).CannotRun(scenario)) {
+      EXPECT_EQ(entry["status"], "skipped") << engine;
+      EXPECT_NE(entry.value("reason", "").find(*refusal), std::string::npos) << engine << ": " << entry.value("reason", "");
+      EXPECT_FALSE(judged.contains(engine)) << engine << " refuses " << path << ", which gives it tolerances";
+      continue;
+    }
     ASSERT_EQ(entry["status"], "ran") << engine << ": " << entry.value("reason", "");
     if (!judged.contains(engine)) continue;
     ++judged_engines;
     EXPECT_EQ(entry["verdict"], "pass") << engine;
     int from_file = 0;
     for (const auto& verdict : entry["verdicts"]) {
-      EXPECT_EQ(verdict["verdict"], "pass") << engine << " " << verdict["key"] << ": " << verdict.value("reason", "");
-      from_file += verdict["source"] == "scenario";
+      // The file's own tolerances must all be judged and met; a physics engine's documented default
+      // may also be "not judged" where its metric is undefined (a zero reference: docs/compare.md).
+      const bool from_scenario = verdict["source"] == "scenario";
+      if (from_scenario) {
+        EXPECT_EQ(verdict["verdict"], "pass") << engine << " " << verdict["key"] << ": " << verdict.value("reason", "");
+      } else {
+        EXPECT_NE(verdict["verdict"], "FAIL") << engine << " " << verdict["key"] << ": " << verdict.value("reason", "");
+      }
+      from_file += from_scenario;
     }
     EXPECT_GT(from_file, 0) << engine << ": the file's tolerances were not applied";
   }
