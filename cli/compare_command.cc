@@ -1,5 +1,4 @@
 // slidelab compare SCENARIO [SCENARIO2] [--engines a,b] [--reference coupled] [--out DIR] [--no-plots]
-#include <algorithm>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -7,9 +6,7 @@
 #include "cli/compare_report.h"
 #include "cli/compare_run.h"
 #include "core/error.h"
-#include "core/result_writer.h"
 #include "core/scenario_loader.h"
-#include "core/scenario_sections.h"
 #include "engines/engine_registry.h"
 
 namespace slidelab::cli {

@@ -62,7 +62,7 @@ TEST(CompareCommand, AFailedToleranceExitsOneWithItsVerdict) {
 TEST(CompareCommand, TheSameToleranceMetExitsZero) {
   const TestFolder folder("compare_pass");
   const std::string out = folder;
-  // newmark's sliding NRMSE against coupled here is about 0.13 (flexible body against a rigid
+  // newmark's sliding NRMSE against coupled here is about 0.15 (flexible body against a rigid
   // block); 1.0 (the whole range) must pass, so only the tolerance decides the exit code.
   const auto run = RunSlidelab("compare '" + SourcePath("scenarios/agreement/flexible_free.yaml") +
                                    "' --engines coupled,newmark --no-plots --out '" + out +
