@@ -3,6 +3,8 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(slidelab_core
   atomic_file.cc
   body_model.cc
+  lab_processing.cc
+  lab_recording.cc
   linear_response.cc
   record_reader.cc
   rigid_block_kernel.cc
@@ -18,6 +20,7 @@ add_library(slidelab_core
   analytic/rigid_block.cc
   analytic/harmonic_response.cc
   table_motion.cc
+  validation_metrics.cc
   yaml_reader.cc
 )
 add_library(slidelab::core ALIAS slidelab_core)
