@@ -3,10 +3,13 @@ add_library(slidelab_cli_lib
   engines_command.cc
   modes_command.cc
   modes_report.cc
+  overlay_plot.cc
   result_plot.cc
   run_command.cc
   scenario_options.cc
   summary_table.cc
+  validate_command.cc
+  validation_report.cc
 )
 target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11)
 
