@@ -8,6 +8,7 @@ add_library(slidelab_cli_lib
   run_command.cc
   scenario_options.cc
   summary_table.cc
+  validate_calibration.cc
   validate_command.cc
   validation_report.cc
 )

@@ -1,5 +1,5 @@
 // slidelab validate SCENARIO... --lab REC.csv... [--engines a,b] [--out DIR] [--band-pass LO,HI]
-//   [--max-lag S] [--max-nrmse X] [--no-plot]
+//   [--max-lag S] [--max-nrmse X] [--no-plot] [--calibrate path,path,... [--fit-engine E] [--fit-channels c,c]]
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/overlay_plot.h"
 #include "cli/validation_report.h"
+#include "cli/validate_calibration.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/lab_processing.h"
@@ -32,6 +33,7 @@ struct ValidateOptions {
   double max_nrmse = 0.0;  // 0: no check
   bool no_plot = false;
   ScenarioOptions scenario;
+  CalibrationRequest calibration;
 };
 
 std::optional<std::pair<double, double>> ParseBandPass(const std::string& text) {
@@ -121,6 +123,12 @@ int Validate(const ValidateOptions& options) {
     CheckChannelsAgainstBody(input.recordings.back(), input.scenarios.back());
   }
   for (const auto& rec : input.recordings) input.processed.push_back(ProcessRecording(rec, report.processing));
+  std::optional<CalibrationSetup> calibration;
+  if (!options.calibration.parameters.empty()) {
+    CalibrationRequest request = options.calibration;
+    request.max_lag = options.max_lag;
+    calibration = PrepareCalibration(request, input.scenario_files, overrides, input.scenarios, input.processed);
+  }
   const bool plot = !options.no_plot && HaveGnuplot();
   if (!options.no_plot && !plot) std::cerr << "slidelab: plots skipped: gnuplot is not installed (apt-get install gnuplot-nox)\n";
 
@@ -162,6 +170,23 @@ int Validate(const ValidateOptions& options) {
   }
 
   std::vector<std::pair<std::string, std::string>> files;  // path, content
+  if (calibration) {
+    const CalibrationOutput fit = RunCalibration(*calibration);
+    report.calibration = fit.json;
+    report.calibration_markdown = fit.markdown;
+    for (const auto& [name, text] : fit.scenario_files) files.emplace_back((fs::path(options.out) / name).string(), text);
+    // The fit engine again, on each recording, with the calibrated scenario.
+    const Engine& engine = registry.Get(calibration->engine);
+    for (std::size_t i = 0; i < input.recordings.size(); ++i) {
+      std::vector<OverlayChannel> overlay;
+      EngineComparison e = RunOne(engine, DriveWithRecording(fit.calibrated[i], input.processed[i]), input.processed[i],
+                                  report, &overlay, &exit_code);
+      e.calibrated = true;
+      add_plot(&e, report.recordings[i], std::move(overlay));
+      report.recordings[i].engines.push_back(std::move(e));
+    }
+  }
+
   // The tolerance check, if asked for, over every compared channel of every run.
   std::string failures;
   if (options.max_nrmse > 0) {
@@ -214,6 +239,7 @@ void AddValidateCommand(CLI::App& app, Action* action) {
   command->add_option("--max-lag", options->max_lag, "s, the lag search range (+-)")->capture_default_str();
   command->add_option("--max-nrmse", options->max_nrmse, "fail (exit 1) when any compared channel's NRMSE exceeds this");
   command->add_flag("--no-plot", options->no_plot, "do not draw the overlay plots");
+  AddCalibrationOptions(command, &options->calibration);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Validate(*options); }; });
 }

@@ -3,8 +3,10 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(slidelab_core
   atomic_file.cc
   body_model.cc
+  calibration.cc
   lab_processing.cc
   lab_recording.cc
+  levenberg_marquardt.cc
   linear_response.cc
   record_reader.cc
   rigid_block_kernel.cc

@@ -99,12 +99,13 @@ SlidingError PermanentSlidingError(const std::vector<double>& measured, const st
   return e;
 }
 
-std::vector<double> ChannelOnRecordingTimes(const Result& result, const std::string& channel, double dt, std::size_t rows) {
+std::vector<double> ChannelOnRecordingTimes(const Result& result, const std::string& channel, double dt, std::size_t rows,
+                                            double delay) {
   const std::vector<double>& time = result.column("time");
   const std::vector<double>& values = result.column(channel);
   std::vector<double> out(rows);
   const double step = time.size() > 1 ? (time.back() - time.front()) / static_cast<double>(time.size() - 1) : dt;
-  for (std::size_t i = 0; i < rows; ++i) out[i] = Interpolate(values, (static_cast<double>(i) * dt - time.front()) / step);
+  for (std::size_t i = 0; i < rows; ++i) out[i] = Interpolate(values, (static_cast<double>(i) * dt - delay - time.front()) / step);
   return out;
 }
 

@@ -44,9 +44,11 @@ struct SlidingError {
 SlidingError PermanentSlidingError(const std::vector<double>& measured, const std::vector<double>& computed, double dt,
                                    double window);
 
-// A result's channel at the recording's times (time[0] of the recording is the run's t = 0), linearly
-// interpolated; beyond the run's end it holds the last value. Throws std::out_of_range when absent.
-std::vector<double> ChannelOnRecordingTimes(const Result& result, const std::string& channel, double dt, std::size_t rows);
+// A result's channel at the recording's times (time[0] of the recording is the run's t = 0) minus
+// `delay` (s; a response sensor `delay` late reads the channel then), linearly interpolated; outside
+// the run it holds the first or last value. Throws std::out_of_range when absent.
+std::vector<double> ChannelOnRecordingTimes(const Result& result, const std::string& channel, double dt, std::size_t rows,
+                                            double delay = 0.0);
 
 // `values` moved earlier by `lag` s (linear interpolation; the end holds the last value): a channel
 // that is `lag` late, realigned.
