@@ -55,7 +55,7 @@ void PlotOverlay(const std::string& title, const std::string& computed_label, co
       "set terminal pngcairo size 1400,{height} enhanced font 'Sans,11'\n"
       "set output '{out}'\n"
       "set multiplot layout {rows},1 title '{title}'\n"
-      "set grid\nset key top right opaque box\nset xlabel 'time (s)'\n",
+      "set grid\nset key outside right top box\nset lmargin at screen 0.07\nset rmargin at screen 0.80\nset xlabel 'time (s)'\n",
       fmt::arg("height", 260 * channels.size() + 80), fmt::arg("out", temporary), fmt::arg("rows", channels.size()),
       fmt::arg("title", Escape(title)));
   for (std::size_t c = 0; c < channels.size(); ++c) {

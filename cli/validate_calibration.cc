@@ -114,7 +114,7 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   Json j;
   j["engine"] = setup.engine;
   j["method"] = "bounded robust Levenberg-Marquardt (Huber, k = 1.345 robust sigma), forward-difference Jacobian";
-  j["cost"] = "sum over fitted channels of NRMSE^2 (measured channels realigned by their lag)";
+  j["cost"] = "sum over fitted channels of NRMSE^2, each computed channel delayed by its recording's fitted lag";
   Json parameters = Json::array();
   for (std::size_t k = 0; k < setup.parameters.size(); ++k) {
     const auto& p = setup.parameters[k];
@@ -164,8 +164,8 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   out.json = j;
 
   std::string md = "## Calibration\n\n";
-  md += fmt::format("Engine {}; bounded robust Levenberg-Marquardt on the sum of the fitted channels' NRMSE^2 (measured "
-                    "channels realigned by their recording's lag, fitted too); {} iterations, {} model runs, {:.2f} s; stopped: {}.\n\n",
+  md += fmt::format("Engine {}; bounded robust Levenberg-Marquardt on the sum of the fitted channels' NRMSE^2 (each "
+                    "computed channel delayed by its recording's lag, fitted too); {} iterations, {} model runs, {:.2f} s; stopped: {}.\n\n",
                     setup.engine, iterations, evaluations, wall_time, result.fit.stop_reason);
   md += "| parameter | initial | fitted | standard error | bounds |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < setup.parameters.size(); ++k) {

@@ -48,9 +48,9 @@ struct CalibrationTarget {
 Scenario ScenarioWithValues(const CalibrationTarget& target, const std::vector<CalibrationParameter>& parameters,
                             const std::vector<double>& values);
 
-// Per fitted channel, the residual of the computed channel against the measured one realigned by its
-// recording's lag (`lags`, s, one per target), divided by rms(measured) sqrt(rows): its sum of squares
-// is the channel's NRMSE^2. False when the scenario refuses the values or the run fails.
+// Per fitted channel, the residual of the computed channel, delayed by its recording's lag (`lags`, s,
+// one per target; the run's output is 5 times finer than the recording for this), against the
+// measured one, divided by rms(measured) sqrt(rows): its sum of squares is the channel's NRMSE^2. False when the scenario refuses the values or the run fails.
 using RunEngine = std::function<Result(const Scenario&)>;
 bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const std::vector<CalibrationParameter>& parameters,
                           const std::vector<double>& values, const std::vector<double>& lags, const RunEngine& run,
