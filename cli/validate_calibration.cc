@@ -115,11 +115,19 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   j["engine"] = setup.engine;
   j["method"] = "bounded robust Levenberg-Marquardt (Huber, k = 1.345 robust sigma), forward-difference Jacobian";
   j["cost"] = "sum over fitted channels of NRMSE^2, each computed channel delayed by its recording's fitted lag";
+  // A standard error above a tenth of the value (or a value on a bound) says the fitted channels do not
+  // pin the parameter down: the report flags it rather than let the number pass for a result.
+  auto poorly_determined = [&](std::size_t k) {
+    const auto& p = setup.parameters[k];
+    return result.standard_error[k] > 0.1 * std::abs(result.fitted[k]) || result.fitted[k] <= p.lower ||
+           result.fitted[k] >= p.upper;
+  };
   Json parameters = Json::array();
   for (std::size_t k = 0; k < setup.parameters.size(); ++k) {
     const auto& p = setup.parameters[k];
     parameters.push_back({{"path", p.path}, {"initial", p.initial}, {"fitted", result.fitted[k]},
-                          {"standard_error", result.standard_error[k]}, {"lower", p.lower}, {"upper", p.upper}});
+                          {"standard_error", result.standard_error[k]}, {"lower", p.lower}, {"upper", p.upper},
+                          {"poorly_determined", poorly_determined(k)}});
   }
   j["parameters"] = parameters;
   j["cost_before"] = result.fit.cost_initial;
@@ -167,11 +175,12 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   md += fmt::format("Engine {}; bounded robust Levenberg-Marquardt on the sum of the fitted channels' NRMSE^2 (each "
                     "computed channel delayed by its recording's lag, fitted too); {} iterations, {} model runs, {:.2f} s; stopped: {}.\n\n",
                     setup.engine, iterations, evaluations, wall_time, result.fit.stop_reason);
-  md += "| parameter | initial | fitted | standard error | bounds |\n|---|---|---|---|---|\n";
+  md += "| parameter | initial | fitted | standard error | bounds | |\n|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < setup.parameters.size(); ++k) {
     const auto& p = setup.parameters[k];
-    md += fmt::format("| {} | {:.6g} | {:.6g} | {:.2g} | [{:g}, {:g}] |\n", p.path, p.initial, result.fitted[k],
-                      result.standard_error[k], p.lower, p.upper);
+    md += fmt::format("| {} | {:.6g} | {:.6g} | {:.2g} | [{:g}, {:g}] |{}\n", p.path, p.initial, result.fitted[k],
+                      result.standard_error[k], p.lower, p.upper,
+                      poorly_determined(k) ? " **poorly determined** (standard error > 10 % of the value, or on a bound)" : "");
   }
   md += fmt::format("\nCost (sum of NRMSE^2): {:.6g} before, {:.6g} after.\n\n", result.fit.cost_initial, result.fit.cost_final);
   md += "| recording | lag (ms): start, fitted | channel | NRMSE before | NRMSE after |\n|---|---|---|---|---|\n";

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunSlidelab;
 
-// The synthetic truth (the scenario files start from mu_s = mu_k = 0.326 and 2 % damping).
+// The synthetic truth.
 constexpr double kMuStatic = 0.36, kMuKinetic = 0.30, kDamping = 0.03;
 
 std::vector<Override> Truth() {
@@ -47,12 +47,10 @@ TEST_F(Calibrate, FreeAndFixedRecordingsTogetherRecoverFrictionAndDamping) {
   const std::string fixed_rec = testing::WriteSyntheticRecording(testing::ReferenceStudy("fixed", Truth()), dir_.string(), "fixed_lab");
   const fs::path out = dir_ / "out";
   const auto started = std::chrono::steady_clock::now();
-  // The engineer's starting guess: static above kinetic (mu_s = mu_k, the files' values, is a degenerate
-  // start: the friction does not jump at a slip start, so the residuals do not see mu_s to first order),
-  // 2 % damping from the files. The drive is band-passed to 0.1-20 Hz, which takes the table
-  // accelerometer's noise out of the slip starts (the sine is at 1.4 Hz).
+  // The start is the scenario files' values: mu_s = mu_k = 0.326, 2 % damping. The drive is
+  // band-passed to 0.1-20 Hz, which takes the table accelerometer's noise out of the slip starts (the
+  // sine is at 1.4 Hz).
   const auto run = RunSlidelab("validate " + Study("free") + " " + Study("fixed") + " --lab " + free_rec + " --lab " + fixed_rec +
-                               " --set interface.friction.static=0.34 --set interface.friction.kinetic=0.32"
                                " --band-pass 0.1,20 --engines coupled --calibrate interface.friction.static,"
                                "interface.friction.kinetic,body.damping.ratio --out " + out.string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -69,7 +67,10 @@ TEST_F(Calibrate, FreeAndFixedRecordingsTogetherRecoverFrictionAndDamping) {
   EXPECT_NEAR(mu_k / kMuKinetic - 1.0, 0.0, 0.02) << run.output;
   EXPECT_NEAR(zeta / kDamping - 1.0, 0.0, 0.10) << run.output;
   EXPECT_LT(calibration["cost_after"].get<double>(), calibration["cost_before"].get<double>());
-  for (const auto& p : calibration["parameters"]) EXPECT_GT(p["standard_error"].get<double>(), 0.0) << p["path"];
+  for (const auto& p : calibration["parameters"]) {
+    EXPECT_GT(p["standard_error"].get<double>(), 0.0) << p["path"];
+    EXPECT_FALSE(p["poorly_determined"].get<bool>()) << p["path"];
+  }
   // The recordings' response lag is fitted too: 12 ms, within one sample (5 ms).
   for (const auto& recording : calibration["recordings"]) EXPECT_NEAR(recording["lag_s"].get<double>(), 0.012, 0.005);
   std::cerr << "calibration: mu_s " << mu_s << ", mu_k " << mu_k << ", damping " << zeta << "; "
