@@ -81,6 +81,15 @@ TEST_F(Validate, ReportsTheTwelveMillisecondLagWithinOneSample) {
   EXPECT_NE(run.output.find("SYNTHETIC recording"), std::string::npos);
 }
 
+TEST_F(Validate, HelpNamesTheOptions) {
+  const auto help = RunSlidelab("validate --help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--lab", "--engines", "--band-pass", "--max-lag", "--calibrate", "--fit-channels"}) {
+    EXPECT_NE(help.output.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(RunSlidelab("validate " + Free()).exit_code, kExitBadInput);  // --lab is required
+}
+
 TEST_F(Validate, BadRecordingsExitTwoAndWriteNothing) {
   const fs::path out = dir_ / "out";
   struct Case {
