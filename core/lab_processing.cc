@@ -111,12 +111,13 @@ ProcessedRecording ProcessRecording(const LabRecording& recording, const Process
   const double a1 = (T * u_end - T * T / 2.0 * v_end) / det;
   for (std::size_t i = 0; i < acc.size(); ++i) acc[i] -= a0 + a1 * dt * static_cast<double>(i);
   out.steps.push_back({"table_acc", "baseline",
-                       fmt::format("subtracted {:.4g} m/s2 + {:.4g} m/s3 * t so the table ends at rest where it started "
+                       fmt::format("subtracted {:.4g} m/s2 {:+.4g} m/s3 * t so the table ends at rest where it started "
                                    "(before: end velocity {:.4g} m/s, end displacement {:.4g} m)",
                                    a0, a1, v_end, u_end)});
   out.table_acc = acc;
 
-  const std::size_t zero_rows = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(options.zero_window / dt)));
+  const std::size_t zero_rows = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(options.zero_window / dt)), 1,
+                                                        recording.time.size());
   for (const LabChannel& channel : recording.channels) {
     LabChannel processed = channel;
     if (channel.name == "table_acc") {
