@@ -17,6 +17,7 @@ void AddCheckCommand(CLI::App& app, Action* action);
 void AddModesCommand(CLI::App& app, Action* action);
 void AddEnginesCommand(CLI::App& app, Action* action);
 void AddCompareCommand(CLI::App& app, Action* action);
+void AddValidateCommand(CLI::App& app, Action* action);
 
 // The options every scenario-reading verb shares.
 struct ScenarioOptions {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::AddModesCommand(app, &action);
   cli::AddEnginesCommand(app, &action);
   cli::AddCompareCommand(app, &action);
+  cli::AddValidateCommand(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -6,6 +6,10 @@ add_library(slidelab_core
   compare_metrics.cc
   compare_section.cc
   compare_verdicts.cc
+  calibration.cc
+  lab_processing.cc
+  lab_recording.cc
+  levenberg_marquardt.cc
   linear_response.cc
   record_reader.cc
   rigid_block_kernel.cc
@@ -22,6 +26,7 @@ add_library(slidelab_core
   analytic/rigid_block.cc
   analytic/harmonic_response.cc
   table_motion.cc
+  validation_metrics.cc
   yaml_reader.cc
 )
 add_library(slidelab::core ALIAS slidelab_core)
