@@ -4,6 +4,9 @@ add_library(slidelab_core
   atomic_file.cc
   body_model.cc
   linear_response.cc
+  cosmos_record.cc
+  knet_record.cc
+  record_numbers.cc
   record_reader.cc
   rigid_block_kernel.cc
   result.cc

@@ -8,45 +8,19 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/record_numbers.h"
 
 namespace slidelab {
 
 namespace {
 
 [[noreturn]] void Fail(const std::string& path, std::size_t line, const std::string& rule) {
-  throw InputError(path + (line ? ":" + std::to_string(line) : std::string()) + ": " + rule);
+  FailRecordAt(path, line, rule);
 }
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
-
-std::string Excerpt(const char* first, const char* last) {
-  const char* end = first;
-  while (end < last && !IsSpace(*end) && end - first < 24) ++end;
-  return "'" + std::string(first, end) + "'";
-}
-
-// Parses every number in [first, last), numbers separated by blanks or commas, or running into each
-// other as fixed-width Fortran fields do ("0.1E-01-0.2E-02"). `line` counts newlines for messages.
 void ParseNumbers(const char* first, const char* last, std::size_t line, const std::string& path,
                   std::vector<double>* out) {
-  while (first < last) {
-    if (*first == '\n') {
-      ++line;
-      ++first;
-      continue;
-    }
-    if (IsSpace(*first)) {
-      ++first;
-      continue;
-    }
-    if (*first == '+') ++first;
-    double value = 0.0;
-    auto [end, error] = std::from_chars(first, last, value);
-    if (error != std::errc() || end == first) Fail(path, line, "not a number: " + Excerpt(first, last));
-    if (!std::isfinite(value)) Fail(path, line, "not a finite number: " + Excerpt(first, last));
-    out->push_back(value);
-    first = end;
-  }
+  ScanRecordNumbers(first, last, line, path, out);
 }
 
 void RequireSamples(const RecordSamples& record, const std::string& path) {
@@ -65,11 +39,37 @@ std::string Lower(std::string text) {
 }  // namespace
 
 std::string ReadTextFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path + ": " + what + " file cannot be opened (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  const std::streamoff size = in.tellg();
+  std::string text;
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+    if (in.gcount() != size) throw InputError(path + ": " + what + " file could not be read to its end");
+  }
+  return text;
+}
+
+double RecordUnitsToSi(RecordUnits units) {
+  switch (units) {
+    case RecordUnits::kG: return kStandardGravity;
+    case RecordUnits::kGal: return 0.01;
+    case RecordUnits::kMetersPerSecondSquared: return 1.0;
+  }
+  return 1.0;
+}
+
+const char* RecordFormatName(RecordFormat format) {
+  switch (format) {
+    case RecordFormat::kColumn: return "column";
+    case RecordFormat::kAt2: return "at2";
+    case RecordFormat::kCsv: return "csv";
+    case RecordFormat::kKnet: return "knet";
+    case RecordFormat::kCosmos: return "cosmos";
+  }
+  return "unknown";
 }
 
 RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, double given_dt) {
@@ -212,6 +212,8 @@ RecordSamples ReadRecord(const std::string& path, RecordFormat format, double gi
     case RecordFormat::kColumn: return ParseColumnRecord(text, path, given_dt);
     case RecordFormat::kAt2: return ParseAt2Record(text, path, given_dt);
     case RecordFormat::kCsv: return ParseCsvRecord(text, path, given_dt);
+    case RecordFormat::kKnet: return ParseKnetRecord(text, path, given_dt);
+    case RecordFormat::kCosmos: return ParseCosmosRecord(text, path, given_dt);
   }
   throw InputError(path + ": unknown record format");
 }

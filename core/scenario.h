@@ -22,8 +22,8 @@ enum class SlidingDirection { kTwoWay, kDownslopeOnly };
 enum class FrictionLaw { kCoulomb, kVelocityDependent };
 enum class ExcitationKind { kSine, kPulse, kRecord };
 enum class PulseShape { kRectangular, kSine };
-enum class RecordFormat { kColumn, kAt2, kCsv };
-enum class RecordUnits { kG, kMetersPerSecondSquared };
+enum class RecordFormat { kColumn, kAt2, kCsv, kKnet, kCosmos };
+enum class RecordUnits { kG, kMetersPerSecondSquared, kGal };  // kGal: cm/s^2
 
 struct BaseBlock {
   double mass = 0.0;                      // kg

@@ -78,10 +78,10 @@ Json ScenarioToJson(const Scenario& scenario) {
            {"amplitude", ex.pulse.amplitude}, {"length", ex.pulse.length}, {"duration", ex.duration}};
       break;
     case ExcitationKind::kRecord: {
-      const char* formats[] = {"column", "at2", "csv"};
+      const char* formats[] = {"column", "at2", "csv", "knet", "cosmos"};
       e = {{"kind", "record"}, {"file", std::filesystem::absolute(ex.record.path).lexically_normal().string()},
            {"format", formats[static_cast<int>(ex.record.format)]},
-           {"units", ex.record.units == RecordUnits::kG ? "g" : "m/s2"}};
+           {"units", ex.record.units == RecordUnits::kG ? "g" : ex.record.units == RecordUnits::kGal ? "gal" : "m/s2"}};
       if (ex.record.format == RecordFormat::kColumn) e["dt"] = ex.record.sample_dt;
       e["scale"] = ex.record.scale;
       if (ex.record.duration > 0) e["duration"] = ex.record.duration;

@@ -200,10 +200,13 @@ void ReadRecordExcitation(MappingReader& in, const std::string& base_dir, Excita
   std::filesystem::path file(record.file);
   record.path = file.is_absolute() ? record.file : (std::filesystem::path(base_dir) / file).lexically_normal().string();
   record.format = in.choice<RecordFormat>(
-      "format", {{"column", RecordFormat::kColumn}, {"at2", RecordFormat::kAt2}, {"csv", RecordFormat::kCsv}},
+      "format", {{"column", RecordFormat::kColumn}, {"at2", RecordFormat::kAt2}, {"csv", RecordFormat::kCsv},
+                 {"knet", RecordFormat::kKnet}, {"cosmos", RecordFormat::kCosmos}},
       RecordFormat::kColumn);
   record.units = in.choice<RecordUnits>(
-      "units", {{"g", RecordUnits::kG}, {"m/s2", RecordUnits::kMetersPerSecondSquared}}, RecordUnits::kG);
+      "units", {{"g", RecordUnits::kG}, {"m/s2", RecordUnits::kMetersPerSecondSquared}, {"gal", RecordUnits::kGal}},
+      RecordUnits::kG);
+  const bool units_given = in.has("units");
   record.dt = in.number("dt", 0.0);
   in.require(record.dt >= 0, "dt", "must be > 0 s", record.dt);
   record.scale = in.number("scale", 1.0);
@@ -220,7 +223,14 @@ void ReadRecordExcitation(MappingReader& in, const std::string& base_dir, Excita
     throw InputError(std::string(error.what()) + " [" + DescribeLocation(in.file(), in.node()["file"]) + ": " +
                      in.key_path("file") + "]");
   }
-  const double to_si = record.units == RecordUnits::kG ? kStandardGravity : 1.0;
+  // K-NET and COSMOS files state their units; a units key must then agree with the file.
+  if (samples.units) {
+    if (units_given && *samples.units != record.units) {
+      in.fail("units", "disagrees with the units the record file states; leave units out", "'" + in.text("units") + "'");
+    }
+    record.units = *samples.units;
+  }
+  const double to_si = RecordUnitsToSi(record.units);
   std::size_t count = samples.values.size();
   if (record.duration > 0.0) {
     count = std::min(count, static_cast<std::size_t>(std::floor(record.duration / samples.dt + 1e-9)) + 1);
