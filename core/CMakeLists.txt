@@ -5,6 +5,7 @@ add_library(slidelab_core
   body_model.cc
   linear_response.cc
   cosmos_record.cc
+  intensity_measures.cc
   knet_record.cc
   record_numbers.cc
   record_reader.cc
