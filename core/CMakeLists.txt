@@ -18,6 +18,7 @@ add_library(slidelab_core
   scenario_sections.cc
   sliding_solver.cc
   slip_integrator.cc
+  stochastic_motion.cc
   summary.cc
   analytic/rigid_block.cc
   analytic/harmonic_response.cc
