@@ -1,14 +1,21 @@
 add_library(slidelab_cli_lib
+  batch_cases.cc
+  batch_command.cc
+  batch_manifest.cc
+  batch_results.cc
+  batch_runner.cc
   check_command.cc
   engines_command.cc
   modes_command.cc
   modes_report.cc
+  progress_bar.cc
   result_plot.cc
   run_command.cc
   scenario_options.cc
   summary_table.cc
 )
-target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11 Threads::Threads)
 
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)

@@ -16,6 +16,7 @@ void AddRunCommand(CLI::App& app, Action* action);
 void AddCheckCommand(CLI::App& app, Action* action);
 void AddModesCommand(CLI::App& app, Action* action);
 void AddEnginesCommand(CLI::App& app, Action* action);
+void AddBatchCommand(CLI::App& app, Action* action);
 
 // The options every scenario-reading verb shares.
 struct ScenarioOptions {

@@ -1,2 +1,5 @@
 slidelab_add_test(cli_test cli_test.cc)
 add_dependencies(cli_test slidelab)
+slidelab_add_test(batch_test batch_test.cc)
+target_link_libraries(batch_test PRIVATE slidelab_cli_lib)
+add_dependencies(batch_test slidelab)

@@ -1,0 +1,210 @@
+// slidelab batch as a user meets it: the shared records through every native engine, resume,
+// bad rows, shards, polarity and stochastic records (docs/batch.md).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "cli/batch_manifest.h"
+#include "core/error.h"
+#include "tests/support/run_command.h"
+#include "tests/support/test_scenarios.h"
+
+namespace slidelab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunSlidelab;
+
+struct Row {
+  std::map<std::string, std::string> cells;
+  const std::string& operator[](const std::string& name) const { return cells.at(name); }
+  double number(const std::string& name) const { return std::stod(cells.at(name)); }
+};
+
+std::vector<Row> ReadResults(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = cli::SplitCsvLine(line);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = cli::SplitCsvLine(line);
+    Row row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row.cells[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class Batch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("slidelab_batch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::string Record(const std::string& name) const { return testing::SharedPath("records/" + name); }
+  fs::path dir_;
+};
+
+TEST_F(Batch, SharedRecordsThroughEveryNativeEngine) {
+  // A flexible body (the reference study's) on the three shared records, at two yields, through
+  // newmark, decoupled and coupled; index.csv gives each record's dt and PGA.
+  struct Shared { const char* file; const char* dt; double pga_g; };
+  const Shared shared[] = {{"CapeMendocino1992_PET-000", "0.02", 0.59},
+                           {"LomaPrieta1989_LGP-000", "0.005", 0.966},
+                           {"Northridge1994_RRS-228", "0.01", 0.825}};
+  std::string manifest = "id,record,dt,ky_g,engine,set\n";
+  for (const Shared& s : shared) {
+    for (const char* engine : {"newmark", "decoupled", "coupled"}) {
+      manifest += std::string(s.file) + "-" + engine + "," + Record(s.file) + "," + s.dt + ",0.15," + engine +
+                  ",simulation.output_dt=" + s.dt + "\n";
+    }
+  }
+  const std::string path = Write("manifest.csv", manifest);
+  const auto run = RunSlidelab("batch " + path + " --out " + (dir_ / "out").string() + " --threads 2 --scenario " +
+                               testing::SourcePath("scenarios/botero_romo_free.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 9u) << run.output;
+  std::map<std::string, const Row*> by_id;
+  for (const Row& row : rows) by_id[row["id"]] = &row;
+  for (const Shared& s : shared) {
+    for (const char* engine : {"newmark", "decoupled", "coupled"}) {
+      const Row& row = *by_id.at(std::string(s.file) + "-" + engine);
+      EXPECT_EQ(row["status"], "ok") << row["message"];
+      EXPECT_EQ(row["engine"], engine);
+      EXPECT_NEAR(row.number("pga_g"), s.pga_g, 0.0015) << s.file;  // index.csv rounds to 0.001 g
+      EXPECT_GT(row.number("max_sliding_m"), 0.0) << s.file << " " << engine << ": ky 0.15 g is below every PGA";
+      EXPECT_GT(row.number("arias_m_s"), 0.0);
+      EXPECT_GT(row.number("d5_95_s"), 0.0);
+      EXPECT_NEAR(row.number("ky_g"), 0.15, 1e-12);
+    }
+  }
+}
+
+TEST_F(Batch, TheKernelAgreesWithTheNewmarkEngineThroughTheBatch) {
+  // --series runs the newmark engine (it has time series); without it the batch uses the kernel.
+  const std::string manifest = "id,record,dt,ky_g,polarity\ncape," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1,both\n";
+  const std::string path = Write("manifest.csv", manifest);
+  const std::string base = Write("base.yaml",
+                                 "name: b\nbody: {kind: rigid, base: {mass: 1, size: [1, 1, 1]}}\n"
+                                 "interface: {condition: free, friction: {static: 0.2}}\n"
+                                 "excitation: {kind: pulse, amplitude: 0, length: 1}\nsimulation: {output_dt: 0.02}\n");
+  ASSERT_EQ(RunSlidelab("batch " + path + " --scenario " + base + " --out " + (dir_ / "kernel").string()).exit_code, 0);
+  const auto engine_run = RunSlidelab("batch " + path + " --scenario " + base + " --series --out " + (dir_ / "engine").string());
+  ASSERT_EQ(engine_run.exit_code, 0) << engine_run.output;
+  const auto kernel = ReadResults(dir_ / "kernel" / "results.csv");
+  const auto engine = ReadResults(dir_ / "engine" / "results.csv");
+  ASSERT_EQ(kernel.size(), 2u);
+  ASSERT_EQ(engine.size(), 2u);
+  std::map<std::string, double> kernel_permanent;
+  for (const Row& row : kernel) {
+    kernel_permanent[row["polarity"]] = row.number("permanent_sliding_m");
+    ASSERT_GT(std::abs(row.number("permanent_sliding_m")), 1e-3) << "a case that slides";
+    EXPECT_EQ(row["message"], "newmark kernel");
+  }
+  for (const Row& row : engine) {
+    // Two exact solutions, printed to 9 significant digits, and the engine's 2 s tail lets it stop.
+    EXPECT_NEAR(row.number("permanent_sliding_m"), kernel_permanent.at(row["polarity"]), 1e-8) << row["polarity"];
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "engine" / "series" / "cape.newmark.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "engine" / "series" / "cape-inverse.newmark.csv"));
+}
+
+TEST_F(Batch, PolarityBothGivesMirrorSlidingOnAHorizontalPlane) {
+  const std::string path = Write("manifest.csv", "id,record,dt,ky_g,polarity\nrrs," + Record("Northridge1994_RRS-228") + ",0.01,0.2,both\n");
+  ASSERT_EQ(RunSlidelab("batch " + path + " --out " + (dir_ / "out").string()).exit_code, 0);
+  const auto rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const double a = rows[0].number("permanent_sliding_m");
+  const double b = rows[1].number("permanent_sliding_m");
+  ASSERT_GT(std::abs(a), 1e-3) << "a case that slides";
+  // Two-way sliding on a horizontal plane is odd in the record: mirror to print precision (9 digits).
+  EXPECT_NEAR(a, -b, 1e-8 * std::abs(a));
+  EXPECT_EQ(rows[0]["max_sliding_m"], rows[1]["max_sliding_m"]);
+}
+
+TEST_F(Batch, ResumesByIdNothingRecomputed) {
+  const std::string path = Write("manifest.csv", "id,record,dt,ky_g\na," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1\nb," +
+                                                      Record("Northridge1994_RRS-228") + ",0.01,0.1\n");
+  const std::string out = (dir_ / "out").string();
+  ASSERT_EQ(RunSlidelab("batch " + path + " --out " + out).exit_code, 0);
+  std::ifstream first_file(dir_ / "out" / "results.csv");
+  const std::string first((std::istreambuf_iterator<char>(first_file)), {});
+  const auto rerun = RunSlidelab("batch " + path + " --out " + out);
+  EXPECT_EQ(rerun.exit_code, 0);
+  EXPECT_NE(rerun.output.find("batch: 0 cases run"), std::string::npos) << rerun.output;
+  EXPECT_NE(rerun.output.find("2 already in"), std::string::npos) << rerun.output;
+  std::ifstream second_file(dir_ / "out" / "results.csv");
+  const std::string second((std::istreambuf_iterator<char>(second_file)), {});
+  EXPECT_EQ(first, second);
+
+  // A row cut off by a crash is dropped and its case runs again.
+  const std::string cut = first.substr(0, first.size() - 5);
+  std::ofstream(dir_ / "out" / "results.csv", std::ios::trunc) << cut;
+  const auto repaired = RunSlidelab("batch " + path + " --out " + out);
+  EXPECT_EQ(repaired.exit_code, 0);
+  EXPECT_NE(repaired.output.find("batch: 1 cases run"), std::string::npos) << repaired.output;
+  EXPECT_EQ(ReadResults(dir_ / "out" / "results.csv").size(), 2u);
+}
+
+TEST_F(Batch, ABadRowIsReportedWithItsLineAndTheOthersStillRun) {
+  const std::string path = Write("manifest.csv", "id,record,dt,ky_g\n"
+                                                 "good1," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1\n"
+                                                 "bad," + Record("CapeMendocino1992_PET-000") + ",-0.02,0.1\n"
+                                                 "# a comment line\n"
+                                                 "missing,/nonexistent/record.txt,0.01,0.1\n"
+                                                 "good2," + Record("Northridge1994_RRS-228") + ",0.01,0.1\n");
+  const auto run = RunSlidelab("batch " + path + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(run.exit_code, kExitBadInput) << run.output;
+  EXPECT_NE(run.output.find(path + ":3: column 'dt': must be > 0 s (got '-0.02')"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(path + ":5: id missing: /nonexistent/record.txt: record file cannot be opened"), std::string::npos)
+      << run.output;
+  const auto rows = ReadResults(dir_ / "out" / "results.csv");
+  std::set<std::string> ids;
+  for (const Row& row : rows) ids.insert(row["id"]);
+  EXPECT_EQ(ids, (std::set<std::string>{"good1", "good2"}));
+}
+
+TEST_F(Batch, ShardsPartitionTheRows) {
+  // Stochastic records: no files needed; their keys are separated by ',' so the cell is quoted.
+  std::string manifest = "id,record,ky_g\n";
+  for (int i = 0; i < 7; ++i) {
+    manifest += "s" + std::to_string(i) + ",\"stochastic:seed=" + std::to_string(i) + ",pga=0.3,duration=5\",0.1\n";
+  }
+  const std::string path = Write("manifest.csv", manifest);
+  std::set<std::string> all;
+  for (int shard = 0; shard < 3; ++shard) {
+    const fs::path out = dir_ / ("shard" + std::to_string(shard));
+    const auto run = RunSlidelab("batch " + path + " --shard " + std::to_string(shard) + "/3 --out " + out.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    for (const Row& row : ReadResults(out / "results.csv")) {
+      const int index = std::stoi(row["id"].substr(1));
+      EXPECT_EQ(index % 3, shard) << row["id"];
+      EXPECT_TRUE(all.insert(row["id"]).second) << row["id"] << " in two shards";
+      EXPECT_NEAR(row.number("pga_g"), 0.3, 1e-8);  // the generator scales to its peak exactly; printed to 9 digits
+    }
+  }
+  EXPECT_EQ(all.size(), 7u);
+  EXPECT_EQ(RunSlidelab("batch " + path + " --shard 3/3 --out " + (dir_ / "x").string()).exit_code, kExitBadInput);
+}
+
+TEST_F(Batch, AnUnusableManifestHeaderIsBadInput) {
+  const std::string path = Write("manifest.csv", "id,recrod\n");
+  const auto run = RunSlidelab("batch " + path + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(run.exit_code, kExitBadInput);
+  EXPECT_NE(run.output.find(path + ":1: unknown manifest column 'recrod'"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace slidelab
