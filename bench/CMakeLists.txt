@@ -7,3 +7,6 @@ target_compile_definitions(native_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_S
 add_executable(physics_engine_bench physics_engine_bench.cc)
 target_link_libraries(physics_engine_bench PRIVATE benchmark::benchmark slidelab::engines)
 target_compile_definitions(physics_engine_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(batch_bench batch_bench.cc)
+target_link_libraries(batch_bench PRIVATE slidelab_cli_lib benchmark::benchmark)

@@ -58,6 +58,14 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
     // The interval [t_i, t_i + dt] with a = a0 + slope x; past the last sample the table rests.
     const bool last = i + 1 == n;
     const double a0 = a[i];
+    // Sticking through the whole interval: a is linear, so both ends inside the band of accelerations
+    // the static limit holds means all of it is (the common case, checked without the slope).
+    if (direction == 0 && !last) {
+      const double a1 = a[i + 1];
+      const bool holds_down = gx - a0 <= p.static_limit && gx - a1 <= p.static_limit;
+      const bool holds_up = p.downslope_only || (a0 - gx <= p.static_limit && a1 - gx <= p.static_limit);
+      if (holds_down && holds_up) continue;
+    }
     const double slope = last ? 0.0 : (a[i + 1] - a0) / dt;
     double x = 0.0;  // time into the interval
     const double h = last ? 0.0 : dt;

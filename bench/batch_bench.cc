@@ -1,0 +1,177 @@
+// The batch's speed (docs/batch.md): record parsing in MB/s, the newmark kernel over 18 million
+// samples, and slidelab batch end to end on generated records (reading included).
+//   build/bench/batch_bench --benchmark_filter=Parse
+//   build/bench/batch_bench --benchmark_filter=Kernel
+//   build/bench/batch_bench --benchmark_filter=Batch
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/batch_runner.h"
+#include "core/record_reader.h"
+#include "core/rigid_block_kernel.h"
+#include "core/scenario.h"
+#include "core/stochastic_motion.h"
+
+namespace slidelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path BenchDir() {
+  static const fs::path dir = [] {
+    const fs::path made = fs::temp_directory_path() / "slidelab_batch_bench";
+    fs::create_directories(made);
+    return made;
+  }();
+  return dir;
+}
+
+// A stochastic record of `count` samples (seeded, so every run measures the same data).
+std::vector<double> Motion(std::uint64_t seed, std::size_t count, double dt) {
+  StochasticMotionParameters p;
+  p.seed = seed;
+  p.dt = dt;
+  p.duration = static_cast<double>(count - 1) * dt;
+  return GenerateStochasticMotion(p).acceleration;
+}
+
+// Values in g, as SLAMMER's and PEER's files print them.
+void AppendValues(const std::vector<double>& acceleration, std::string* text, int per_line) {
+  char buffer[32];
+  for (std::size_t i = 0; i < acceleration.size(); ++i) {
+    const int n = std::snprintf(buffer, sizeof buffer, "%.6E", acceleration[i] / kStandardGravity);
+    text->append(buffer, n);
+    text->push_back((i + 1) % per_line == 0 ? '\n' : ' ');
+  }
+  text->push_back('\n');
+}
+
+const std::string& LargeFile(RecordFormat format) {
+  static std::string column, at2, knet;
+  std::string& path = format == RecordFormat::kColumn ? column : format == RecordFormat::kAt2 ? at2 : knet;
+  if (!path.empty()) return path;
+  const std::size_t count = 4'000'000;  // about 50 MB of text
+  const std::vector<double> a = Motion(1, count, 0.005);
+  std::string text;
+  text.reserve(count * 14);
+  if (format == RecordFormat::kColumn) {
+    AppendValues(a, &text, 1);
+  } else if (format == RecordFormat::kAt2) {
+    text = "PEER NGA STRONG MOTION DATABASE RECORD\r\nbench\r\nACCELERATION TIME SERIES IN UNITS OF G\r\nNPTS= " +
+           std::to_string(count) + ", DT= .0050 SEC\r\n";
+    AppendValues(a, &text, 5);
+  } else {
+    text = "Origin Time 2006/01/18\nLat. 0\nLon. 0\nDepth. (km) 1\nMag. 5\nStation Code X\nStation Lat. 0\n"
+           "Station Lon. 0\nStation Height(m) 0\nRecord Time 2006/01/18\nSampling Freq(Hz) 200Hz\nDuration Time(s) 1\n"
+           "Dir. N-S\nScale Factor      7845(gal)/8223790\nMax. Acc. (gal) 1\nLast Correction 2006\nMemo.\n";
+    char buffer[24];
+    for (std::size_t i = 0; i < count; ++i) {
+      const int n = std::snprintf(buffer, sizeof buffer, "%8ld", static_cast<long>(a[i] * 1000.0) + 8000);
+      text.append(buffer, n);
+      text.push_back((i + 1) % 8 == 0 ? '\n' : ' ');
+    }
+  }
+  path = (BenchDir() / (std::string("large.") + RecordFormatName(format))).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+void ParseBenchmark(benchmark::State& state, RecordFormat format, double dt) {
+  const std::string& path = LargeFile(format);
+  const auto bytes = static_cast<std::int64_t>(fs::file_size(path));
+  std::size_t values = 0;
+  for (auto _ : state) {
+    const RecordSamples record = ReadRecord(path, format, dt);  // reading the file included
+    values = record.values.size();
+    benchmark::DoNotOptimize(record.values.data());
+  }
+  state.SetBytesProcessed(bytes * state.iterations());
+  state.counters["values"] = static_cast<double>(values);
+}
+
+void BM_ParseColumn(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kColumn, 0.005); }
+void BM_ParseAt2(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kAt2, 0.0); }
+void BM_ParseKnet(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kKnet, 0.0); }
+BENCHMARK(BM_ParseColumn)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_ParseAt2)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_ParseKnet)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+// 18 million samples: 2,000 records of 9,000 (PGA 0.3 g), end to end as one record, two-way, at
+// ky = range(0) / 100 g.
+void BM_NewmarkKernel18M(benchmark::State& state) {
+  static const std::vector<double> record = [] {
+    std::vector<double> all;
+    all.reserve(18'000'000);
+    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+      const std::vector<double> one = Motion(seed, 9000, 0.01);
+      all.insert(all.end(), one.begin(), one.end());
+    }
+    return all;
+  }();
+  RigidBlockParameters block;
+  const double ky_g = static_cast<double>(state.range(0)) / 100.0;
+  block.static_limit = ky_g * kStandardGravity;
+  block.kinetic_limit = ky_g * kStandardGravity;
+  RigidBlockSummary summary;
+  for (auto _ : state) {
+    summary = SlideRigidBlock(record, 0.01, block);
+    benchmark::DoNotOptimize(summary);
+  }
+  state.counters["samples"] = static_cast<double>(record.size());
+  state.counters["episodes"] = summary.episodes;
+}
+BENCHMARK(BM_NewmarkKernel18M)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// `records` generated column files of 9,000 samples (dt 0.01 s, in g), written once.
+std::string WriteSuite(int records, const std::vector<std::string>& engines) {
+  const fs::path dir = BenchDir() / "suite";
+  fs::create_directories(dir);
+  for (int r = 0; r < records; ++r) {
+    const fs::path file = dir / ("r" + std::to_string(r) + ".txt");
+    if (fs::exists(file)) continue;
+    std::string text;
+    AppendValues(Motion(1000 + r, 9000, 0.01), &text, 1);
+    std::ofstream(file, std::ios::binary) << text;
+  }
+  std::string manifest = "id,record,dt,ky_g,engine,set\n";
+  for (int r = 0; r < records; ++r) {
+    for (const char* ky : {"0.05", "0.1", "0.2"}) {
+      for (const auto& engine : engines) {
+        manifest += "r" + std::to_string(r) + "-" + ky + "-" + engine + ",suite/r" + std::to_string(r) + ".txt,0.01," + ky +
+                    "," + engine + ",simulation.output_dt=0.01\n";
+      }
+    }
+  }
+  const std::string path = (BenchDir() / ("manifest-" + std::to_string(records) + "-" + std::to_string(engines.size()) + ".csv")).string();
+  std::ofstream(path) << manifest;
+  return path;
+}
+
+// Args: records, engines (1: newmark; 3: newmark, decoupled, coupled), on the built-in rigid base.
+void BM_Batch(benchmark::State& state) {
+  const int records = static_cast<int>(state.range(0));
+  const std::vector<std::string> engines = state.range(1) == 1 ? std::vector<std::string>{"newmark"}
+                                                               : std::vector<std::string>{"newmark", "decoupled", "coupled"};
+  cli::BatchOptions options;
+  options.manifest = WriteSuite(records, engines);
+  options.out = (BenchDir() / "out").string();
+  options.progress = false;
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove_all(options.out);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(cli::RunBatch(options));
+  }
+  state.counters["cases"] = static_cast<double>(records) * 3 * static_cast<double>(engines.size());
+}
+BENCHMARK(BM_Batch)->Args({2000, 1})->Args({200, 3})->Args({2000, 3})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace slidelab
+
+BENCHMARK_MAIN();
