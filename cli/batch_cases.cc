@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/batch_kmax.h"
 #include "core/error.h"
 #include "core/record_reader.h"
 #include "core/result_writer.h"
@@ -144,6 +145,11 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       }
       excitation.duration = static_cast<double>(record.acceleration.size() - 1) * record.dt;
       excitation.tail = batch_case.tail;
+      // ky/kmax for the flexible formulations, from the fixed-base response.
+      if (scenario.body.kind == BodyKind::kLumped && (batch_case.engine == "decoupled" || batch_case.engine == "coupled")) {
+        const double kmax = PeakEquivalentAcceleration(scenario);
+        if (kmax > 0.0) row.ky_kmax = row.ky_g * kStandardGravity / kmax;
+      }
       try {
         const Engine& engine = EngineRegistry::Global().Get(batch_case.engine);
         const Result result = engine.Run(scenario);

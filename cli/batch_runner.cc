@@ -87,7 +87,16 @@ int RunBatch(const BatchOptions& options) {
       for (std::size_t i = next++; i < todo.size(); i = next++) {
         const CaseOutcome outcome = RunCase(*todo[i], &context);
         if (outcome.row) {
-          results.Append(*outcome.row);
+          try {
+            results.Append(*outcome.row);
+          } catch (const std::exception& error) {
+            // The row is lost (disk full, file gone); the batch goes on and says so.
+            std::lock_guard<std::mutex> lock(error_mutex);
+            std::cerr << "\nslidelab: " << error.what() << "\n";
+            ++failed;
+            progress.Advance();
+            continue;
+          }
           if (outcome.row->status == "ok") ++ok;
           else if (outcome.row->status == "skipped") ++skipped;
           else ++failed;

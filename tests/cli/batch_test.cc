@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli/batch_kmax.h"
 #include "cli/batch_manifest.h"
 #include "core/error.h"
 #include "tests/support/run_command.h"
@@ -88,6 +89,11 @@ TEST_F(Batch, SharedRecordsThroughEveryNativeEngine) {
       EXPECT_GT(row.number("arias_m_s"), 0.0);
       EXPECT_GT(row.number("d5_95_s"), 0.0);
       EXPECT_NEAR(row.number("ky_g"), 0.15, 1e-12);
+      if (std::string(engine) == "newmark") {
+        EXPECT_EQ(row["ky_kmax"], "");  // kmax is for the flexible formulations
+      } else {
+        EXPECT_GT(row.number("ky_kmax"), 0.0);
+      }
     }
   }
 }
@@ -204,6 +210,31 @@ TEST_F(Batch, AnUnusableManifestHeaderIsBadInput) {
   const auto run = RunSlidelab("batch " + path + " --out " + (dir_ / "out").string());
   EXPECT_EQ(run.exit_code, kExitBadInput);
   EXPECT_NE(run.output.find(path + ":1: unknown manifest column 'recrod'"), std::string::npos) << run.output;
+}
+
+// The reference body on Cape Mendocino PET-000, with its rods' modulus scaled.
+Scenario ReferenceOnCape(const std::string& youngs_modulus) {
+  Scenario s = testing::ReferenceStudy("free", {{"body.rods.youngs_modulus", youngs_modulus}});
+  const std::string text = "name: r\nbody: {kind: rigid, base: {mass: 1, size: [1, 1, 1]}}\n"
+                           "interface: {condition: free, friction: {static: 0.1}}\n"
+                           "excitation: {kind: record, dt: 0.02, file: " +
+                           testing::SharedPath("records/CapeMendocino1992_PET-000") + "}\n";
+  s.excitation = LoadScenarioFromText(text, "r.yaml", ".").excitation;
+  return s;
+}
+
+TEST(BatchKmax, AStiffBodyGivesThePgaAndTheReferenceBodyAmplifiesIt) {
+  const Scenario stiff = ReferenceOnCape("2.0e16");  // 1e5 times steel: modes near 1 kHz
+  double pga = 0.0;
+  for (double a : stiff.excitation.record.acceleration) pga = std::max(pga, std::abs(a));
+  // A body far stiffer than the record's content follows the table: its inertia lags by
+  // (M/K) a'', which at the record's kinks (jerk jumps of ~50 m/s^3 over omega ~6e3 rad/s) is
+  // below 0.01 m/s^2, so 1 % of the PGA (0.06 m/s^2) bounds the difference.
+  EXPECT_NEAR(cli::PeakEquivalentAcceleration(stiff), pga, 0.01 * pga);
+  // The reference body (modes of a few Hz) is not rigid: its kmax differs from the PGA by more
+  // than that bound.
+  const double flexible = cli::PeakEquivalentAcceleration(ReferenceOnCape("200.0e9"));
+  EXPECT_GT(std::abs(flexible - pga), 0.01 * pga) << flexible << " vs " << pga;
 }
 
 }  // namespace
