@@ -1,4 +1,10 @@
 add_library(slidelab_cli_lib
+  batch_cases.cc
+  batch_command.cc
+  batch_kmax.cc
+  batch_manifest.cc
+  batch_results.cc
+  batch_runner.cc
   check_command.cc
   compare_command.cc
   compare_plots.cc
@@ -8,6 +14,7 @@ add_library(slidelab_cli_lib
   modes_command.cc
   modes_report.cc
   overlay_plot.cc
+  progress_bar.cc
   result_plot.cc
   run_command.cc
   scenario_options.cc
@@ -16,7 +23,8 @@ add_library(slidelab_cli_lib
   validate_command.cc
   validation_report.cc
 )
-target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11 Threads::Threads)
 
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)

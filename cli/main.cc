@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::AddEnginesCommand(app, &action);
   cli::AddCompareCommand(app, &action);
   cli::AddValidateCommand(app, &action);
+  cli::AddBatchCommand(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

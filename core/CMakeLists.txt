@@ -11,6 +11,10 @@ add_library(slidelab_core
   lab_recording.cc
   levenberg_marquardt.cc
   linear_response.cc
+  cosmos_record.cc
+  intensity_measures.cc
+  knet_record.cc
+  record_numbers.cc
   record_reader.cc
   rigid_block_kernel.cc
   slammer_scheme.cc
@@ -22,6 +26,7 @@ add_library(slidelab_core
   scenario_sections.cc
   sliding_solver.cc
   slip_integrator.cc
+  stochastic_motion.cc
   summary.cc
   analytic/rigid_block.cc
   analytic/harmonic_response.cc
