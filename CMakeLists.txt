@@ -20,9 +20,11 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
-# The folders are the architecture: core (physics, I/O), engines (interface, registry, adapters), cli.
+# The folders are the architecture: core (physics, I/O), engines (interface, registry, adapters),
+# render (off-screen frames and video), cli.
 add_subdirectory(core)
 add_subdirectory(engines)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(SLIDELAB_BUILD_TESTS)

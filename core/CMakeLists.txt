@@ -6,6 +6,7 @@ add_library(slidelab_core
   linear_response.cc
   record_reader.cc
   result.cc
+  result_reader.cc
   result_writer.cc
   scenario.cc
   scenario_json.cc

@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test program per source file, mirroring core/ and engines/.
 function(slidelab_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE slidelab::engines GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE slidelab::engines GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SLIDELAB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

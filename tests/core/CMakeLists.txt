@@ -1,1 +1,2 @@
 slidelab_add_test(table_motion_test table_motion_test.cc)
+slidelab_add_test(result_reader_test result_reader_test.cc)

@@ -1,0 +1,186 @@
+#include "render/animation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace slidelab::render {
+
+namespace {
+
+constexpr int kPanelCharacters = 30;  // the text panel's fixed width, in characters
+constexpr int kPanelLines = 4;
+
+// The axis half-span of the sliding chart (mm): the largest |sliding| rounded up to 1, 2 or 5 x 10^k.
+double ChartRange(double max_abs_mm) {
+  if (max_abs_mm <= 0) return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(max_abs_mm)));
+  for (double step : {1.0, 2.0, 5.0, 10.0}) {
+    if (step * decade >= max_abs_mm) return step * decade;
+  }
+  return 10 * decade;
+}
+
+std::vector<double> ScaledColumn(const Result& result, const std::string& name, double factor) {
+  std::vector<double> values = result.column(name);
+  for (double& v : values) v *= factor;
+  return values;
+}
+
+}  // namespace
+
+Animation::Animation(const std::vector<const Result*>& results, const AnimationSettings& settings)
+    : settings_(settings) {
+  if (results.empty()) throw InputError("nothing to render: no results");
+  if (!(settings.exaggeration > 0) || !std::isfinite(settings.exaggeration)) {
+    throw InputError("--exaggerate must be a positive number (got " + fmt::format("{}", settings.exaggeration) + ")");
+  }
+  for (const Result* result : results) samplers_.emplace_back(*result, settings.exaggeration);
+  double start = -INFINITY, end = INFINITY;
+  for (const auto& sampler : samplers_) {
+    start = std::max(start, sampler.start_time());
+    end = std::min(end, sampler.end_time());
+  }
+  if (!(settings.from >= start - 1e-9 && settings.to <= end + 1e-9 && settings.from < settings.to)) {
+    throw InputError(fmt::format("--from {} --to {}: the window must satisfy {} <= from < to <= {} (the time every "
+                                 "result covers)", settings.from, settings.to, start, end));
+  }
+
+  // One grid of equal tiles: a row for up to three, else as square as it goes.
+  const int n = static_cast<int>(results.size());
+  const int columns = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(double(n))));
+  const int rows = (n + columns - 1) / columns;
+  const int tile_width = settings.width / columns, tile_height = settings.height / rows;
+  text_scale_ = std::max(1, std::min(tile_height / 300, tile_width / 260));
+
+  // Stage and framing shared by all tiles, so that they compare at one scale.
+  double max_sliding = 0, max_table = 0, max_sliding_mm = 0;
+  Stage stage;
+  WorldBox box{Eigen::Vector3d(INFINITY, INFINITY, INFINITY), Eigen::Vector3d(-INFINITY, -INFINITY, -INFINITY)};
+  for (const Result* result : results) {
+    for (double s : result->column("sliding_disp")) max_sliding_mm = std::max(max_sliding_mm, 1000 * std::abs(s));
+  }
+  for (int i = 0; i < n; ++i) {
+    const Result& result = *results[i];
+    const auto& time = result.column("time");
+    double result_sliding = 0;
+    const auto& sliding = result.column("sliding_disp");
+    const auto& table = result.column("table_disp");
+    for (std::size_t r = 0; r < time.size(); ++r) {
+      result_sliding = std::max(result_sliding, settings.exaggeration * std::abs(sliding[r]));
+      max_table = std::max(max_table, std::abs(table[r]));
+    }
+    max_sliding = std::max(max_sliding, result_sliding);
+    const Stage own = LayOutStage(result.scenario, max_sliding, max_table);
+    stage.table_length = std::max(stage.table_length, own.table_length);
+    stage.table_width = std::max(stage.table_width, own.table_width);
+    stage.foundation_length = std::max(stage.foundation_length, own.foundation_length);
+    // The body's reach over the whole run, plates included.
+    const Scenario& scenario = result.scenario;
+    double top = BaseTopZ(scenario);
+    for (std::size_t r = 0; r < time.size(); r += 5) {
+      const BodyPose pose = samplers_[i].At(time[r]);
+      box.lo.x() = std::min(box.lo.x(), pose.base_x - scenario.body.base.size[0] / 2);
+      box.hi.x() = std::max(box.hi.x(), pose.base_x + scenario.body.base.size[0] / 2);
+      for (std::size_t p = 0; p < pose.plate_x.size(); ++p) {
+        const double plate_radius = scenario.body.plates[p].radius;
+        box.lo.x() = std::min(box.lo.x(), pose.plate_x[p] - plate_radius);
+        box.hi.x() = std::max(box.hi.x(), pose.plate_x[p] + plate_radius);
+      }
+    }
+    const std::size_t plates = scenario.body.kind == BodyKind::kLumped ? scenario.body.plates.size() : 0;
+    for (std::size_t p = 0; p < plates; ++p) {
+      top = std::max(top, PlateCentreZ(scenario, static_cast<int>(p)) + scenario.body.plates[p].thickness / 2);
+    }
+    box.hi.z() = std::max(box.hi.z(), top);
+  }
+  box.lo.x() = std::min(box.lo.x(), -stage.foundation_length / 2);
+  box.hi.x() = std::max(box.hi.x(), stage.foundation_length / 2);
+  box.lo.y() = -stage.table_width / 2 - 0.05;
+  box.hi.y() = stage.table_width / 2 + 0.05;
+  box.lo.z() = stage.ground_z();
+
+  const int line_height = (Overlay::TextHeight(text_scale_) * 4) / 3 + 2;
+  const int margin = 8;
+  for (int i = 0; i < n; ++i) {
+    TileLayout tile;
+    tile.result = results[i];
+    tile.viewport = {(i % columns) * tile_width, (i / columns) * tile_height, tile_width, tile_height};
+    tile.text_area = {margin, margin, Overlay::TextWidth(std::string(kPanelCharacters, 'x'), text_scale_) + 2 * margin,
+                      kPanelLines * line_height + margin};
+    const int chart_height = std::max(64, tile_height / 5);
+    tile.chart_area = {margin, tile_height - chart_height - margin, tile_width - 2 * margin, chart_height};
+    // The scene fills the tile between the text panel and the chart.
+    const double chart_top_ndc = 1.0 - 2.0 * (tile.chart_area.y - margin) / tile_height;
+    const double text_bottom_ndc = 1.0 - 2.0 * (tile.text_area.y + tile.text_area.height + margin) / tile_height;
+    tile.camera = FitCamera(box, double(tile_width) / tile_height, {-0.94, chart_top_ndc, 0.94, text_bottom_ndc});
+    tile.stage = stage;
+    // Rods drawn at least about 1.5 pixels across, whatever their scale.
+    const double metres_per_pixel = (box.hi.z() - box.lo.z()) / ((text_bottom_ndc - chart_top_ndc) / 2 * tile_height);
+    tile.stage.min_rod_radius = 0.75 * metres_per_pixel;
+    tiles_.push_back(tile);
+    const double range = ChartRange(max_sliding_mm);
+    charts_.emplace_back(results[i]->column("time"), ScaledColumn(*results[i], "sliding_disp", 1000.0), settings.from,
+                         settings.to, range, "sliding_disp (mm)");
+  }
+}
+
+Eigen::Vector2d Animation::ToPixel(int tile, const Eigen::Vector3d& world) const {
+  const TileLayout& layout = tiles_[tile];
+  const Eigen::Vector3d ndc = layout.camera.ToNdc(world);
+  return {layout.viewport.x + (ndc.x() + 1) / 2 * layout.viewport.width,
+          layout.viewport.y + (1 - ndc.y()) / 2 * layout.viewport.height};
+}
+
+void Animation::DrawText(const TileLayout& tile, const BodyPose& pose, Overlay* overlay) const {
+  const Result& result = *tile.result;
+  const int s = text_scale_;
+  const int line_height = (Overlay::TextHeight(s) * 4) / 3 + 2;
+  const PixelRect& panel = tile.text_area;
+  overlay->Fill(panel, {1.0f, 1.0f, 1.0f, 0.78f});
+  const Rgba ink{0.10f, 0.10f, 0.12f, 1.0f};
+  int x = panel.x + 8, y = panel.y + 6;
+  overlay->Text(x, y, result.engine + "  " + result.scenario.name, s, ink);
+  y += line_height;
+  overlay->Text(x, y, fmt::format("t = {:7.3f} s", pose.time), s, ink);
+  y += line_height;
+  const std::string sliding = fmt::format("sliding = {:+6.1f} mm  ", 1000 * pose.sliding_disp);
+  overlay->Text(x, y, sliding, s, ink);
+  const bool fixed = result.scenario.interface.condition == InterfaceCondition::kFixed;
+  const std::string state = fixed ? "FIXED" : (pose.sticking ? "STICK" : "SLIP");
+  const Rgba state_color = fixed ? Rgba{0.35f, 0.35f, 0.38f, 1.0f}
+                                 : (pose.sticking ? Rgba{0.10f, 0.55f, 0.20f, 1.0f} : Rgba{0.85f, 0.12f, 0.10f, 1.0f});
+  const int state_x = x + Overlay::TextWidth(sliding, s);
+  overlay->Fill({state_x - 3, y - 3, Overlay::TextWidth(state, s) + 6, Overlay::TextHeight(s) + 4}, state_color);
+  overlay->Text(state_x, y, state, s, {1.0f, 1.0f, 1.0f, 1.0f});
+  y += line_height;
+  const double x_factor = settings_.exaggeration;
+  const std::string scale = x_factor == 1.0 ? "drawn to scale"
+                                            : fmt::format("sliding, deformation x{:g}", x_factor);
+  overlay->Text(x, y, scale, s, x_factor == 1.0 ? ink : Rgba{0.75f, 0.10f, 0.55f, 1.0f});
+}
+
+void Animation::Compose(double t, std::vector<TileDrawList>* draw_lists) const {
+  draw_lists->resize(tiles_.size());
+  for (std::size_t i = 0; i < tiles_.size(); ++i) {
+    const TileLayout& tile = tiles_[i];
+    TileDrawList& list = (*draw_lists)[i];
+    const BodyPose pose = samplers_[i].At(t);
+    list.viewport = tile.viewport;
+    list.camera = tile.camera;
+    list.scene.clear();
+    AppendScene(tile.result->scenario, tile.stage, pose, &list.scene);
+    list.overlay.Clear();
+    DrawText(tile, pose, &list.overlay);
+    charts_[i].Draw(tile.chart_area, t, &list.overlay);
+    // A thin line between neighbouring tiles.
+    if (tile.viewport.x + tile.viewport.width < settings_.width) {
+      list.overlay.Fill({tile.viewport.width - 2, 0, 2, tile.viewport.height}, {0.35f, 0.35f, 0.38f, 1.0f});
+    }
+  }
+}
+
+}  // namespace slidelab::render

@@ -1,0 +1,246 @@
+#include "render/frame_renderer.h"
+
+#include <cstddef>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "core/error.h"
+#include "render/bitmap_font.h"
+#include "render/shaders.h"
+
+namespace slidelab::render {
+
+namespace {
+
+constexpr float kSky[3] = {0.91f, 0.93f, 0.96f};
+
+GLuint Compile(const GlApi& gl, GLenum kind, const char* source) {
+  const GLuint shader = gl.CreateShader(kind);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = 0;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+GLuint Link(const GlApi& gl, const char* vertex, const char* fragment, std::initializer_list<const char*> attributes) {
+  const GLuint program = gl.CreateProgram();
+  const GLuint vs = Compile(gl, GL_VERTEX_SHADER, vertex), fs = Compile(gl, GL_FRAGMENT_SHADER, fragment);
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  GLuint location = 0;
+  for (const char* name : attributes) gl.BindAttribLocation(program, location++, name);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("shader program does not link: ") + log);
+  }
+  return program;
+}
+
+void Attribute(const GlApi& gl, GLuint index, GLint components, GLsizei stride, std::size_t offset) {
+  gl.EnableVertexAttribArray(index);
+  gl.VertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const GlContext& context, int width, int height, int samples)
+    : gl_(LoadGlApi(context)), width_(width), height_(height), samples_(samples) {
+  GLint max_samples = 1, max_size = 0;
+  gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  gl_.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (samples < 1 || samples > max_samples) {
+    throw InputError("multisampling of " + std::to_string(samples) + " samples a pixel is not available (this context, " +
+                     context.description() + ", allows 1.." + std::to_string(max_samples) + ")");
+  }
+  if (width < 16 || height < 16 || width > max_size || height > max_size) {
+    throw InputError("frame size " + std::to_string(width) + "x" + std::to_string(height) + " must be 16.." +
+                     std::to_string(max_size) + " pixels each way");
+  }
+  CreateTargets();
+  CreatePrograms();
+  CreateFontTexture();
+  CheckGlError(gl_, "creating the frame renderer");
+}
+
+FrameRenderer::~FrameRenderer() {
+  gl_.DeleteTextures(1, &font_texture_);
+  gl_.DeleteBuffers(1, &scene_vbo_);
+  gl_.DeleteBuffers(1, &overlay_vbo_);
+  gl_.DeleteVertexArrays(1, &scene_vao_);
+  gl_.DeleteVertexArrays(1, &overlay_vao_);
+  gl_.DeleteProgram(scene_program_);
+  gl_.DeleteProgram(overlay_program_);
+  const GLuint renderbuffers[] = {draw_color_, draw_depth_, resolve_color_};
+  gl_.DeleteRenderbuffers(3, renderbuffers);
+  const GLuint framebuffers[] = {draw_fbo_, resolve_fbo_};
+  gl_.DeleteFramebuffers(2, framebuffers);
+}
+
+void FrameRenderer::CreateTargets() {
+  // Resolve target: the single-sampled colour the frame is read from.
+  gl_.GenFramebuffers(1, &resolve_fbo_);
+  gl_.GenRenderbuffers(1, &resolve_color_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+  if (samples_ > 1) {
+    gl_.GenFramebuffers(1, &draw_fbo_);
+    gl_.GenRenderbuffers(1, &draw_color_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_color_);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_);
+  } else {
+    draw_fbo_ = resolve_fbo_;  // draw straight into the read-back target
+  }
+  gl_.GenRenderbuffers(1, &draw_depth_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_depth_);
+  if (samples_ > 1) {
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width_, height_);
+  } else {
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
+  }
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth_);
+  for (GLuint fbo : {resolve_fbo_, draw_fbo_}) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("off-screen framebuffer incomplete (status " + std::to_string(status) + ")");
+    }
+  }
+  if (samples_ == 1) draw_fbo_ = resolve_fbo_;
+}
+
+void FrameRenderer::CreatePrograms() {
+  scene_program_ = Link(gl_, shaders::kSceneVertex, shaders::kSceneFragment, {"position", "normal", "color"});
+  scene_view_projection_ = gl_.GetUniformLocation(scene_program_, "view_projection");
+  scene_eye_ = gl_.GetUniformLocation(scene_program_, "eye");
+  overlay_program_ = Link(gl_, shaders::kOverlayVertex, shaders::kOverlayFragment, {"pixel", "uv", "color"});
+  overlay_size_ = gl_.GetUniformLocation(overlay_program_, "viewport_size");
+  overlay_font_ = gl_.GetUniformLocation(overlay_program_, "font");
+
+  gl_.GenVertexArrays(1, &scene_vao_);
+  gl_.BindVertexArray(scene_vao_);
+  gl_.GenBuffers(1, &scene_vbo_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
+  Attribute(gl_, 0, 3, sizeof(Vertex), offsetof(Vertex, position));
+  Attribute(gl_, 1, 3, sizeof(Vertex), offsetof(Vertex, normal));
+  Attribute(gl_, 2, 3, sizeof(Vertex), offsetof(Vertex, color));
+
+  gl_.GenVertexArrays(1, &overlay_vao_);
+  gl_.BindVertexArray(overlay_vao_);
+  gl_.GenBuffers(1, &overlay_vbo_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
+  Attribute(gl_, 0, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, x));
+  Attribute(gl_, 1, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, u));
+  Attribute(gl_, 2, 4, sizeof(OverlayVertex), offsetof(OverlayVertex, color));
+  gl_.BindVertexArray(0);
+}
+
+void FrameRenderer::CreateFontTexture() {
+  const FontAtlas& font = BuiltinFont();
+  gl_.GenTextures(1, &font_texture_);
+  gl_.BindTexture(GL_TEXTURE_2D, font_texture_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.width, font.height, 0, GL_RED, GL_UNSIGNED_BYTE, font.coverage.data());
+  // Nearest: each font pixel becomes a crisp block of scale x scale pixels.
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  gl_.Viewport(0, 0, width_, height_);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.ClearColor(kSky[0], kSky[1], kSky[2], 1.0f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  // All tiles' triangles in one buffer upload, then one draw call per tile.
+  std::vector<Vertex> scene;
+  std::vector<OverlayVertex> overlay;
+  for (const auto& tile : tiles) {
+    scene.insert(scene.end(), tile.scene.begin(), tile.scene.end());
+    overlay.insert(overlay.end(), tile.overlay.vertices().begin(), tile.overlay.vertices().end());
+  }
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.Disable(GL_BLEND);
+  gl_.UseProgram(scene_program_);
+  gl_.BindVertexArray(scene_vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
+  gl_.BufferData(GL_ARRAY_BUFFER, scene.size() * sizeof(Vertex), scene.data(), GL_STREAM_DRAW);
+  gl_.Enable(GL_SCISSOR_TEST);
+  GLint first = 0;
+  for (const auto& tile : tiles) {
+    const PixelRect& r = tile.viewport;
+    gl_.Viewport(r.x, height_ - r.y - r.height, r.width, r.height);
+    gl_.Scissor(r.x, height_ - r.y - r.height, r.width, r.height);
+    const Eigen::Matrix4f view_projection = tile.camera.view_projection.cast<float>();
+    gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, view_projection.data());
+    gl_.Uniform3f(scene_eye_, float(tile.camera.eye.x()), float(tile.camera.eye.y()), float(tile.camera.eye.z()));
+    gl_.DrawArrays(GL_TRIANGLES, first, static_cast<GLsizei>(tile.scene.size()));
+    first += static_cast<GLint>(tile.scene.size());
+  }
+
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.UseProgram(overlay_program_);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, font_texture_);
+  gl_.Uniform1i(overlay_font_, 0);
+  gl_.BindVertexArray(overlay_vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
+  gl_.BufferData(GL_ARRAY_BUFFER, overlay.size() * sizeof(OverlayVertex), overlay.data(), GL_STREAM_DRAW);
+  first = 0;
+  for (const auto& tile : tiles) {
+    const PixelRect& r = tile.viewport;
+    gl_.Viewport(r.x, height_ - r.y - r.height, r.width, r.height);
+    gl_.Scissor(r.x, height_ - r.y - r.height, r.width, r.height);
+    gl_.Uniform2f(overlay_size_, float(r.width), float(r.height));
+    const auto count = static_cast<GLsizei>(tile.overlay.vertices().size());
+    gl_.DrawArrays(GL_TRIANGLES, first, count);
+    first += count;
+  }
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_SCISSOR_TEST);
+
+  if (samples_ > 1) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  CheckGlError(gl_, "drawing a frame");
+}
+
+void FrameRenderer::ReadBack(Image* image) {
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  const std::size_t row = static_cast<std::size_t>(width_) * 3;
+  readback_.resize(row * height_);
+  gl_.ReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, readback_.data());
+  CheckGlError(gl_, "reading a frame back");
+  image->width = width_;
+  image->height = height_;
+  image->rgb.resize(row * height_);
+  // GL rows run bottom to top; images run top to bottom.
+  for (int y = 0; y < height_; ++y) std::memcpy(image->rgb.data() + y * row, readback_.data() + (height_ - 1 - y) * row, row);
+}
+
+}  // namespace slidelab::render

@@ -1,0 +1,15 @@
+#pragma once
+// The rendering environment cannot do what was asked: no off-screen GL context, no ffmpeg on PATH.
+// It derives from InputError so every command exits with 2 (DESIGN.md: exit codes), and its message
+// says what is missing and how to get it.
+
+#include "core/error.h"
+
+namespace slidelab::render {
+
+class RenderEnvironmentError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+}  // namespace slidelab::render

@@ -1,0 +1,68 @@
+#pragma once
+// GLSL 3.30 core sources: the lit scene (Blinn-Phong, one key light and a weak fill) and the flat or
+// font-textured 2D overlay.
+
+namespace slidelab::render::shaders {
+
+inline constexpr const char* kSceneVertex = R"(#version 330 core
+in vec3 position;
+in vec3 normal;
+in vec3 color;
+uniform mat4 view_projection;
+out vec3 world_position;
+out vec3 world_normal;
+out vec3 base_color;
+void main() {
+  world_position = position;
+  world_normal = normal;
+  base_color = color;
+  gl_Position = view_projection * vec4(position, 1.0);
+}
+)";
+
+inline constexpr const char* kSceneFragment = R"(#version 330 core
+in vec3 world_position;
+in vec3 world_normal;
+in vec3 base_color;
+uniform vec3 eye;
+out vec4 frag_color;
+const vec3 key_direction = normalize(vec3(-0.35, -0.55, 0.76));  // towards the key light
+const vec3 fill_direction = normalize(vec3(0.6, 0.5, 0.3));
+void main() {
+  vec3 n = normalize(world_normal);
+  vec3 v = normalize(eye - world_position);
+  vec3 h = normalize(key_direction + v);
+  float diffuse = max(dot(n, key_direction), 0.0);
+  float fill = max(dot(n, fill_direction), 0.0);
+  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), 48.0) : 0.0;
+  vec3 lit = base_color * (0.32 + 0.62 * diffuse + 0.18 * fill) + vec3(0.22 * specular);
+  frag_color = vec4(min(lit, vec3(1.0)), 1.0);
+}
+)";
+
+inline constexpr const char* kOverlayVertex = R"(#version 330 core
+in vec2 pixel;
+in vec2 uv;
+in vec4 color;
+uniform vec2 viewport_size;
+out vec2 atlas_uv;
+out vec4 tint;
+void main() {
+  atlas_uv = uv;
+  tint = color;
+  gl_Position = vec4(pixel.x / viewport_size.x * 2.0 - 1.0, 1.0 - pixel.y / viewport_size.y * 2.0, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kOverlayFragment = R"(#version 330 core
+in vec2 atlas_uv;
+in vec4 tint;
+uniform sampler2D font;
+out vec4 frag_color;
+void main() {
+  float coverage = atlas_uv.x < 0.0 ? 1.0 : texture(font, atlas_uv).r;
+  frag_color = vec4(tint.rgb, tint.a * coverage);
+}
+)";
+
+}  // namespace slidelab::render::shaders
