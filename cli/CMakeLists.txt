@@ -9,6 +9,12 @@ add_library(slidelab_cli_lib
   summary_table.cc
 )
 target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11)
+if(TARGET slidelab::render)
+  target_sources(slidelab_cli_lib PRIVATE render_command.cc)
+  target_link_libraries(slidelab_cli_lib PUBLIC slidelab::render)
+else()
+  target_sources(slidelab_cli_lib PRIVATE no_render_command.cc)
+endif()
 
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)

@@ -16,6 +16,7 @@ void AddRunCommand(CLI::App& app, Action* action);
 void AddCheckCommand(CLI::App& app, Action* action);
 void AddModesCommand(CLI::App& app, Action* action);
 void AddEnginesCommand(CLI::App& app, Action* action);
+void AddRenderCommand(CLI::App& app, Action* action);  // a stub when render is not compiled in
 
 // The options every scenario-reading verb shares.
 struct ScenarioOptions {

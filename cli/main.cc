@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::AddCheckCommand(app, &action);
   cli::AddModesCommand(app, &action);
   cli::AddEnginesCommand(app, &action);
+  cli::AddRenderCommand(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

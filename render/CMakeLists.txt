@@ -18,9 +18,12 @@ add_library(slidelab_render
   osmesa_context.cc
   overlay.cc
   png_writer.cc
+  progress_bar.cc
+  render_job.cc
   rod_curve.cc
   scene_mesh.cc
   strip_chart.cc
+  video_encoder.cc
 )
 add_library(slidelab::render ALIAS slidelab_render)
 target_link_libraries(slidelab_render PUBLIC slidelab::core PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG)

@@ -125,41 +125,43 @@ Stage LayOutStage(const Scenario& scenario, double max_sliding, double max_table
 }
 
 void AppendScene(const Scenario& scenario, const Stage& stage, const BodyPose& pose, std::vector<Vertex>* out) {
+  // Nearest first (plates, rods, base, table, foundation, ground): the depth test then rejects what
+  // is hidden before it is shaded, which is most of the cost on a software rasterizer.
   const auto& size = scenario.body.base.size;
+  const int plates = PlateCount(scenario);
+  if (plates > 0) {
+    for (int i = plates - 1; i >= 0; --i) {
+      const Plate& plate = scenario.body.plates[i];
+      Disc(out, Vec3(pose.plate_x[i], 0, PlateCentreZ(scenario, i)), plate.radius, plate.thickness, Palette::kPlate);
+    }
+    const Rods& rods = scenario.body.rods;
+    std::vector<double> heights, deflections;
+    for (int i = 0; i < plates; ++i) {
+      heights.push_back(scenario.body.plates[i].height);
+      deflections.push_back(pose.plate_x[i] - pose.base_x);
+    }
+    const RodCurve curve(heights, deflections);
+    const int rod_count = rods.count > 0 ? rods.count : 1;  // a shear-model body still shows its axis
+    const double spacing = rods.count > 1 ? rods.spacing : 0.0;
+    const double radius = std::max(rods.diameter > 0 ? rods.diameter / 2 : 0.01, stage.min_rod_radius);
+    for (int r = 0; r < rod_count; ++r) {
+      const double y = rod_count > 1 ? -spacing / 2 + spacing * r / (rod_count - 1) : 0.0;
+      Tube(out, curve, pose.base_x, y, BaseTopZ(scenario), radius, Palette::kRod);
+    }
+  }
+  Box(out, Vec3(pose.base_x - size[0] / 2, -size[1] / 2, 0.0), Vec3(pose.base_x + size[0] / 2, size[1] / 2, size[2]),
+      Palette::kBase);
+  const double tw = stage.table_width / 2;
+  Box(out, Vec3(pose.table_x - stage.table_length / 2, -tw, -stage.table_thickness),
+      Vec3(pose.table_x + stage.table_length / 2, tw, 0.0), Palette::kTable);
   const double ground_z = stage.ground_z();
+  const double fw = stage.table_width / 2 + 0.05;
+  Box(out, Vec3(-stage.foundation_length / 2, -fw, ground_z), Vec3(stage.foundation_length / 2, fw, -stage.table_thickness),
+      Palette::kFoundation);
   // Ground: a wide plane reaching the horizon behind the stage.
   const double gx = 4 + stage.foundation_length, gy_front = 3, gy_back = 8;
   Quad(out, Vec3(-gx, -gy_front, ground_z), Vec3(gx, -gy_front, ground_z), Vec3(gx, gy_back, ground_z),
        Vec3(-gx, gy_back, ground_z), Vec3(0, 0, 1), Palette::kGround);
-  const double fw = stage.table_width / 2 + 0.05;
-  Box(out, Vec3(-stage.foundation_length / 2, -fw, ground_z), Vec3(stage.foundation_length / 2, fw, -stage.table_thickness),
-      Palette::kFoundation);
-  const double tw = stage.table_width / 2;
-  Box(out, Vec3(pose.table_x - stage.table_length / 2, -tw, -stage.table_thickness),
-      Vec3(pose.table_x + stage.table_length / 2, tw, 0.0), Palette::kTable);
-  Box(out, Vec3(pose.base_x - size[0] / 2, -size[1] / 2, 0.0), Vec3(pose.base_x + size[0] / 2, size[1] / 2, size[2]),
-      Palette::kBase);
-
-  const int plates = PlateCount(scenario);
-  if (plates == 0) return;
-  const Rods& rods = scenario.body.rods;
-  std::vector<double> heights, deflections;
-  for (int i = 0; i < plates; ++i) {
-    heights.push_back(scenario.body.plates[i].height);
-    deflections.push_back(pose.plate_x[i] - pose.base_x);
-  }
-  const RodCurve curve(heights, deflections);
-  const int rod_count = rods.count > 0 ? rods.count : 1;  // a shear-model body still shows its axis
-  const double spacing = rods.count > 1 ? rods.spacing : 0.0;
-  const double radius = std::max(rods.diameter > 0 ? rods.diameter / 2 : 0.01, stage.min_rod_radius);
-  for (int r = 0; r < rod_count; ++r) {
-    const double y = rod_count > 1 ? -spacing / 2 + spacing * r / (rod_count - 1) : 0.0;
-    Tube(out, curve, pose.base_x, y, BaseTopZ(scenario), radius, Palette::kRod);
-  }
-  for (int i = 0; i < plates; ++i) {
-    const Plate& plate = scenario.body.plates[i];
-    Disc(out, Vec3(pose.plate_x[i], 0, PlateCentreZ(scenario, i)), plate.radius, plate.thickness, Palette::kPlate);
-  }
 }
 
 }  // namespace slidelab::render

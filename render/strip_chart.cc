@@ -42,11 +42,14 @@ void StripChart::Draw(const PixelRect& area, double cursor_time, Overlay* overla
   const auto py = [&](double v) { return plot.y + plot.height / 2.0 - v / range_ * plot.height / 2.0; };
   const Rgba ink{0.15f, 0.15f, 0.18f, 1.0f};
   overlay->Line(plot.x, py(0), plot.x + plot.width, py(0), 1.0, {0.6f, 0.6f, 0.6f, 1.0f});
-  // The curve drawn as far as the cursor is dark, the rest light: the time still to come.
-  for (std::size_t i = 1; i < sample_time_.size(); ++i) {
+  // The curve drawn as far as the cursor is dark, the rest light: the time still to come. One
+  // segment per two pixels or so: finer costs triangles and shows nothing more.
+  const std::size_t stride = std::max<std::size_t>(1, sample_time_.size() * 2 / std::max(plot.width, 2));
+  for (std::size_t i = stride; i < sample_time_.size(); i += stride) {
+    const std::size_t j = i - stride;
     const bool past = sample_time_[i] <= cursor_time;
-    const double v0 = std::clamp(sample_value_[i - 1], -range_, range_), v1 = std::clamp(sample_value_[i], -range_, range_);
-    overlay->Line(px(sample_time_[i - 1]), py(v0), px(sample_time_[i]), py(v1), 1.6,
+    const double v0 = std::clamp(sample_value_[j], -range_, range_), v1 = std::clamp(sample_value_[i], -range_, range_);
+    overlay->Line(px(sample_time_[j]), py(v0), px(sample_time_[i]), py(v1), 1.6,
                   past ? Rgba{0.10f, 0.30f, 0.70f, 1.0f} : Rgba{0.55f, 0.65f, 0.85f, 1.0f});
   }
   const double cx = px(std::clamp(cursor_time, from_, to_));

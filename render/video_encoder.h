@@ -1,0 +1,56 @@
+#pragma once
+// MP4 video (H.264, yuv420p) by piping raw RGB frames to an ffmpeg process (Debian ffmpeg). The
+// file is written under a temporary name beside the target and renamed into place by Finish(), so an
+// interrupted render leaves no half video. A writer thread feeds ffmpeg while the next frame is
+// drawn, so drawing and encoding overlap.
+
+#include <sys/types.h>
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/image.h"
+
+namespace slidelab::render {
+
+// The ffmpeg executable found on PATH; throws RenderEnvironmentError (exit 2) when there is none.
+std::string FindFfmpeg();
+
+class VideoEncoder {
+ public:
+  // Starts ffmpeg for frames of width x height (both even: yuv420p halves the chroma) at `fps`
+  // frames a second. Throws RenderEnvironmentError without ffmpeg, std::runtime_error when it cannot
+  // be started.
+  VideoEncoder(const std::string& path, int width, int height, double fps);
+  ~VideoEncoder();  // an unfinished video is abandoned: ffmpeg is stopped and the temporary removed
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  // Queues a copy of the frame (waits while two are queued). Throws std::runtime_error when ffmpeg
+  // has stopped taking frames.
+  void AddFrame(const Image& frame);
+  // Ends the stream, waits for ffmpeg and renames the video into place; throws when ffmpeg failed.
+  void Finish();
+
+ private:
+  std::string path_, temporary_;
+  int width_, height_;
+  int pipe_ = -1;
+  pid_t child_ = -1;
+  void WriteFrames();
+  void StopWriter();
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<std::uint8_t>> queue_;  // frames waiting for ffmpeg
+  std::vector<std::vector<std::uint8_t>> spare_;  // buffers to reuse
+  bool closing_ = false;
+  std::string write_error_;
+};
+
+}  // namespace slidelab::render
