@@ -1,0 +1,10 @@
+# Headless rendering tests (OSMesa, ffmpeg); built with the render library only.
+if(TARGET slidelab::render)
+  slidelab_add_test(rod_curve_test rod_curve_test.cc)
+  slidelab_add_test(render_scene_test render_scene_test.cc)
+  slidelab_add_test(video_encoder_test video_encoder_test.cc)
+  slidelab_add_test(render_command_test render_command_test.cc)
+  foreach(test rod_curve_test render_scene_test video_encoder_test)
+    target_link_libraries(${test} PRIVATE slidelab::render)
+  endforeach()
+endif()

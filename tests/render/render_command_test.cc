@@ -1,0 +1,83 @@
+// slidelab render end to end: a saved result redrawn as PNG frames and a scenario rendered to MP4;
+// no GL context or no ffmpeg exits 2 with a clear message.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome Slidelab(const std::string& environment, const std::string& arguments) {
+  const std::string command = environment + " " + SLIDELAB_BINARY + " " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+const std::string kFree = std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml";
+const std::string kShort = " --set excitation.duration=2 --set excitation.tail=0 --set simulation.output_dt=0.01";
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("slidelab_render_command_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(RenderCommand, ScenarioToMp4) {
+  const fs::path out = Fresh("mp4");
+  const Outcome run = Slidelab("", "render " + kFree + kShort + " --engines coupled,newmark --size 320x180 --fps 10 --out " +
+                                       out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out / "botero_romo_free.coupled+newmark.mp4")) << run.output;
+}
+
+TEST(RenderCommand, SavedResultToPngFrames) {
+  const fs::path out = Fresh("frames");
+  const Outcome run = Slidelab("", "run " + kFree + kShort + " --engines coupled --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Outcome render = Slidelab("", "render " + (out / "botero_romo_free.coupled.json").string() +
+                                          " --frames --size 320x180 --fps 10 --from 0.5 --to 1.0 --slow-motion 2 "
+                                          "--exaggerate 5 --out " + out.string());
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const fs::path frames = out / "botero_romo_free.coupled.frames";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(frames)) count += entry.path().extension() == ".png";
+  EXPECT_EQ(count, 11) << "0.5 s at 10 frames/s, twice slower: 10 steps and both ends";
+}
+
+TEST(RenderCommand, NoGlContextExitsTwo) {
+  // Mesa honours this override: no core profile 3.3 can be created under it.
+  const Outcome run = Slidelab("MESA_GL_VERSION_OVERRIDE=2.1", "render " + kFree + kShort + " --frames --out " +
+                                                                   Fresh("no_gl").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, ::testing::HasSubstr("cannot create an off-screen OpenGL 3.3 core-profile context"));
+  EXPECT_THAT(run.output, ::testing::HasSubstr("MESA_GL_VERSION_OVERRIDE=2.1"));
+}
+
+TEST(RenderCommand, NoFfmpegExitsTwo) {
+  const Outcome run = Slidelab("PATH=/nonexistent-slidelab-test", "render " + kFree + kShort + " --out " + Fresh("no_ffmpeg").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, ::testing::HasSubstr("MP4 output needs ffmpeg, which is not on PATH"));
+}
+
+TEST(RenderCommand, BadSizeExitsTwo) {
+  const Outcome run = Slidelab("", "render " + kFree + " --size 1280by720");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, ::testing::HasSubstr("--size must be WIDTHxHEIGHT"));
+}
+
+}  // namespace
