@@ -7,13 +7,13 @@
 
 #include "core/error.h"
 #include "render/bitmap_font.h"
+#include "render/lighting.h"
 #include "render/shaders.h"
 
 namespace slidelab::render {
 
 namespace {
 
-constexpr float kSky[3] = {0.91f, 0.93f, 0.96f};
 
 GLuint Compile(const GlApi& gl, GLenum kind, const char* source) {
   const GLuint shader = gl.CreateShader(kind);
@@ -129,6 +129,14 @@ void FrameRenderer::CreatePrograms() {
   scene_program_ = Link(gl_, shaders::kSceneVertex, shaders::kSceneFragment, {"position", "normal", "color"});
   scene_view_projection_ = gl_.GetUniformLocation(scene_program_, "view_projection");
   scene_eye_ = gl_.GetUniformLocation(scene_program_, "eye");
+  gl_.UseProgram(scene_program_);
+  const auto& key = Lighting::kKeyDirection;
+  const auto& fill = Lighting::kFillDirection;
+  gl_.Uniform3f(gl_.GetUniformLocation(scene_program_, "key_direction"), key[0], key[1], key[2]);
+  gl_.Uniform3f(gl_.GetUniformLocation(scene_program_, "fill_direction"), fill[0], fill[1], fill[2]);
+  gl_.Uniform4f(gl_.GetUniformLocation(scene_program_, "light_weights"), Lighting::kAmbient, Lighting::kKey,
+                Lighting::kFill, Lighting::kSpecular);
+  gl_.Uniform1f(gl_.GetUniformLocation(scene_program_, "shininess"), Lighting::kShininess);
   overlay_program_ = Link(gl_, shaders::kOverlayVertex, shaders::kOverlayFragment, {"pixel", "uv", "color"});
   overlay_size_ = gl_.GetUniformLocation(overlay_program_, "viewport_size");
   overlay_font_ = gl_.GetUniformLocation(overlay_program_, "font");
@@ -168,7 +176,10 @@ void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   gl_.Viewport(0, 0, width_, height_);
   gl_.Disable(GL_SCISSOR_TEST);
-  gl_.ClearColor(kSky[0], kSky[1], kSky[2], 1.0f);
+  // The level ground is the clear colour (lit as the shader would light it): it covers most of the
+  // frame, and shading it would be most of the frame's cost on a software rasterizer.
+  const auto ground = Lighting::LitColor(Palette::kGround, {0.0f, 0.0f, 1.0f});
+  gl_.ClearColor(ground[0], ground[1], ground[2], 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // All tiles' triangles in one buffer upload, then one draw call per tile.

@@ -158,10 +158,8 @@ void AppendScene(const Scenario& scenario, const Stage& stage, const BodyPose& p
   const double fw = stage.table_width / 2 + 0.05;
   Box(out, Vec3(-stage.foundation_length / 2, -fw, ground_z), Vec3(stage.foundation_length / 2, fw, -stage.table_thickness),
       Palette::kFoundation);
-  // Ground: a wide plane reaching the horizon behind the stage.
-  const double gx = 4 + stage.foundation_length, gy_front = 3, gy_back = 8;
-  Quad(out, Vec3(-gx, -gy_front, ground_z), Vec3(gx, -gy_front, ground_z), Vec3(gx, gy_back, ground_z),
-       Vec3(-gx, gy_back, ground_z), Vec3(0, 0, 1), Palette::kGround);
+  // The ground is not drawn: FrameRenderer clears to its lit colour (a level plane under one
+  // directional light has one colour).
 }
 
 }  // namespace slidelab::render

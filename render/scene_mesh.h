@@ -1,6 +1,7 @@
 #pragma once
 // The triangles of one tile's scene at one instant, in world coordinates (x along the motion, y
-// across it, z up; the table's top at z = 0): fixed ground and foundation, the table, the base box,
+// across it, z up; the table's top at z = 0): the fixed foundation (on a level ground that is the
+// frame's clear colour), the table, the base box,
 // the rods as tubes along their deflected curves (RodCurve), the plates as discs. About 2,000
 // triangles for the reference body (32-sided discs, rods 12 sides by 24 rings).
 
@@ -20,7 +21,7 @@ struct Vertex {
 
 // Linear RGB colours of the scene's parts (the tests look for them).
 struct Palette {
-  static constexpr std::array<float, 3> kGround{0.80f, 0.80f, 0.74f};
+  static constexpr std::array<float, 3> kGround{0.80f, 0.80f, 0.74f};  // the clear colour, lit
   static constexpr std::array<float, 3> kFoundation{0.42f, 0.44f, 0.47f};
   static constexpr std::array<float, 3> kTable{0.64f, 0.67f, 0.72f};
   static constexpr std::array<float, 3> kBase{0.18f, 0.40f, 0.76f};

@@ -1,5 +1,5 @@
 #pragma once
-// GLSL 3.30 core sources: the lit scene (Blinn-Phong, one key light and a weak fill) and the flat or
+// GLSL 3.30 core sources: the lit scene (Blinn-Phong, one key light and a weak fill, lighting.h) and the flat or
 // font-textured 2D overlay.
 
 namespace slidelab::render::shaders {
@@ -25,17 +25,20 @@ in vec3 world_position;
 in vec3 world_normal;
 in vec3 base_color;
 uniform vec3 eye;
+uniform vec3 key_direction;   // unit, towards the key light (lighting.h)
+uniform vec3 fill_direction;
+uniform vec4 light_weights;   // ambient, key, fill, specular
+uniform float shininess;
 out vec4 frag_color;
-const vec3 key_direction = normalize(vec3(-0.35, -0.55, 0.76));  // towards the key light
-const vec3 fill_direction = normalize(vec3(0.6, 0.5, 0.3));
 void main() {
   vec3 n = normalize(world_normal);
   vec3 v = normalize(eye - world_position);
   vec3 h = normalize(key_direction + v);
   float diffuse = max(dot(n, key_direction), 0.0);
   float fill = max(dot(n, fill_direction), 0.0);
-  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), 48.0) : 0.0;
-  vec3 lit = base_color * (0.32 + 0.62 * diffuse + 0.18 * fill) + vec3(0.22 * specular);
+  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), shininess) : 0.0;
+  vec3 lit = base_color * (light_weights.x + light_weights.y * diffuse + light_weights.z * fill) +
+             vec3(light_weights.w * specular);
   frag_color = vec4(min(lit, vec3(1.0)), 1.0);
 }
 )";
