@@ -1,10 +1,12 @@
 // slidelab render (SCENARIO | RESULT.json)... [--engines a,b] [--out DIR] [--size WxH] [--fps F]
-//   [--from T0 --to T1] [--slow-motion K] [--exaggerate X] [--msaa N] [--frames]
+//   [--from T0 --to T1] [--slow-motion K] [--exaggerate X] [--msaa N] [--frames | --still T]
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "core/error.h"
@@ -31,6 +33,7 @@ struct RenderOptions {
   double exaggerate = 1.0;
   int msaa = 4;
   bool frames = false;
+  std::optional<double> still;
   ScenarioOptions scenario;
 };
 
@@ -73,12 +76,13 @@ std::string OutputStem(const std::vector<Result>& results) {
 int Render(const RenderOptions& options) {
   int width = 0, height = 0;
   ParseSize(options.size, &width, &height);
-  if (!options.frames && (width % 2 || height % 2)) {
+  if (!options.frames && !options.still && (width % 2 || height % 2)) {
     throw InputError("--size " + options.size + ": MP4 (yuv420p) needs an even width and height (or use --frames)");
   }
   if (options.msaa < 1) throw InputError("--msaa must be 1 (off) or more samples a pixel (got " + std::to_string(options.msaa) + ")");
+  const bool video = !options.frames && !options.still;
   // Check the environment before any engine runs: a missing ffmpeg or GL context fails at once.
-  if (!options.frames) render::FindFfmpeg();
+  if (video) render::FindFfmpeg();
   const auto context = render::CreateOffscreenContext();
   (void)render::FrameTimes(0, 1, options.fps, options.slow_motion);  // validates --fps and --slow-motion
 
@@ -130,6 +134,12 @@ int Render(const RenderOptions& options) {
   output.png_frames = options.frames;
   output.progress = render::ProgressBar::StderrIsTerminal();
   const std::string stem = OutputStem(results);
+  if (options.still) {
+    const std::string png = (std::filesystem::path(options.out) / fmt::format("{}.t{:g}.png", stem, *options.still)).string();
+    render::RenderStill(animation, *context, options.msaa, *options.still, png);
+    std::cerr << "wrote " << png << "\n";
+    return exit_code;
+  }
   const std::string path = (std::filesystem::path(options.out) / (options.frames ? stem + ".frames" : stem + ".mp4")).string();
   const render::RenderReport report = render::RenderAnimation(animation, *context, output, path);
   std::cerr << "wrote " << report.output << " (" << report.frames << " frames of " << width << "x" << height << ", "
@@ -156,7 +166,9 @@ void AddRenderCommand(CLI::App& app, Action* action) {
   command->add_option("--exaggerate", options->exaggerate, "draw sliding and deformation X times larger (shown on screen)")
       ->capture_default_str();
   command->add_option("--msaa", options->msaa, "multisampling, samples a pixel (1: off)")->capture_default_str();
-  command->add_flag("--frames", options->frames, "write PNG frames to DIR/<name>.frames/ instead of an MP4");
+  auto* frames = command->add_flag("--frames", options->frames, "write PNG frames to DIR/<name>.frames/ instead of an MP4");
+  command->add_option("--still", options->still, "write only the frame at time T (s) as DIR/<name>.t<T>.png")
+      ->excludes(frames);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Render(*options); }; });
 }

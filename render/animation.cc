@@ -14,11 +14,11 @@ namespace {
 constexpr int kPanelCharacters = 30;  // the text panel's fixed width, in characters
 constexpr int kPanelLines = 4;
 
-// The axis half-span of the sliding chart (mm): the largest |sliding| rounded up to 1, 2 or 5 x 10^k.
+// The axis half-span of the sliding chart (mm): the largest |sliding| rounded up to 1, 2, 2.5 or 5 x 10^k.
 double ChartRange(double max_abs_mm) {
   if (max_abs_mm <= 0) return 1.0;
   const double decade = std::pow(10.0, std::floor(std::log10(max_abs_mm)));
-  for (double step : {1.0, 2.0, 5.0, 10.0}) {
+  for (double step : {1.0, 2.0, 2.5, 5.0, 10.0}) {
     if (step * decade >= max_abs_mm) return step * decade;
   }
   return 10 * decade;

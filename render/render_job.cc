@@ -64,4 +64,18 @@ RenderReport RenderAnimation(const Animation& animation, const GlContext& contex
   return report;
 }
 
+void RenderStill(const Animation& animation, const GlContext& context, int samples, double t, const std::string& path) {
+  const AnimationSettings& frame = animation.settings();
+  if (!(t >= frame.from && t <= frame.to)) {
+    throw InputError(fmt::format("--still {}: the time must lie in the window shown, {} .. {} s", t, frame.from, frame.to));
+  }
+  FrameRenderer renderer(context, frame.width, frame.height, samples);
+  std::vector<TileDrawList> tiles;
+  animation.Compose(t, &tiles);
+  renderer.Draw(tiles);
+  Image image;
+  renderer.ReadBack(&image);
+  WritePng(image, path);
+}
+
 }  // namespace slidelab::render

@@ -33,4 +33,8 @@ struct RenderReport {
 RenderReport RenderAnimation(const Animation& animation, const GlContext& context, const OutputSettings& settings,
                              const std::string& output);
 
+// One frame at time t (s) as a PNG at `path` (the chart still spans the animation's window).
+// Throws InputError for a time outside the window.
+void RenderStill(const Animation& animation, const GlContext& context, int samples, double t, const std::string& path);
+
 }  // namespace slidelab::render

@@ -52,8 +52,13 @@ void StripChart::Draw(const PixelRect& area, double cursor_time, Overlay* overla
     overlay->Line(px(sample_time_[j]), py(v0), px(sample_time_[i]), py(v1), 1.6,
                   past ? Rgba{0.10f, 0.30f, 0.70f, 1.0f} : Rgba{0.55f, 0.65f, 0.85f, 1.0f});
   }
-  const double cx = px(std::clamp(cursor_time, from_, to_));
+  const double cursor = std::clamp(cursor_time, from_, to_);
+  const double cx = px(cursor);
   overlay->Line(cx, plot.y, cx, plot.y + plot.height, 2.0, {0.85f, 0.10f, 0.10f, 1.0f});
+  // The value now, as a dot on the curve.
+  const double now = std::clamp(Interpolate(sample_time_, sample_value_, cursor), -range_, range_);
+  const int dot = 7;
+  overlay->Fill({int(std::lround(cx)) - dot / 2, int(std::lround(py(now))) - dot / 2, dot, dot}, {0.85f, 0.10f, 0.10f, 1.0f});
   overlay->Text(area.x + pad, area.y + pad / 2 + 1, label_, scale, ink);
   const std::string span = fmt::format("axis +/-{:.3g}", range_);
   overlay->Text(area.x + area.width - pad - Overlay::TextWidth(span, scale), area.y + pad / 2 + 1, span, scale, ink);

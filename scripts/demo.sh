@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds in Release, and runs the reference study (fixed and free) through
-# the native engines, writing under out/ and printing the summary table.
+# the native engines, writing under out/ and printing the summary table, then renders the fixed and
+# free runs side by side as out/botero_romo_fixed+botero_romo_free.coupled.mp4 (docs/render.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 build/slidelab run scenarios/botero_romo_fixed.yaml scenarios/botero_romo_free.yaml \
   --engines coupled,decoupled,newmark --out out --plot
+build/slidelab render out/botero_romo_fixed.coupled.json out/botero_romo_free.coupled.json --out out

@@ -17,7 +17,8 @@ PACKAGES=(
   gnuplot-nox                               # run --plot and compare plots (pngcairo)
   libbullet-dev                             # the bullet engine (double-precision libraries)
   libode-dev                                # the ode engine
-  libosmesa6-dev                            # off-screen rendering
+  libosmesa6-dev                            # off-screen rendering (render/: Mesa llvmpipe, no GPU)
+  libpng-dev                                # PNG frames and stills (render/png_writer.cc)
   ffmpeg                                    # MP4 encoding
 )
 
