@@ -1,46 +1,41 @@
 #pragma once
-// GLSL 3.30 core sources: the lit scene (Blinn-Phong, one key light and a weak fill, lighting.h) and the flat or
-// font-textured 2D overlay.
+// GLSL 3.30 core sources: the lit scene (Blinn-Phong per vertex, one key light and a weak fill,
+// lighting.h) and the flat or font-textured 2D overlay.
 
 namespace slidelab::render::shaders {
 
+// Blinn-Phong evaluated at the vertices and interpolated (Gouraud). The scene is flat faces under
+// directional lights, whose diffuse term is constant over a face, and smooth rods and rims finely
+// enough divided; lighting per fragment looked the same and cost about a quarter of a 4x
+// multisampled frame on llvmpipe.
 inline constexpr const char* kSceneVertex = R"(#version 330 core
 in vec3 position;
 in vec3 normal;
 in vec3 color;
 uniform mat4 view_projection;
-out vec3 world_position;
-out vec3 world_normal;
-out vec3 base_color;
-void main() {
-  world_position = position;
-  world_normal = normal;
-  base_color = color;
-  gl_Position = view_projection * vec4(position, 1.0);
-}
-)";
-
-inline constexpr const char* kSceneFragment = R"(#version 330 core
-in vec3 world_position;
-in vec3 world_normal;
-in vec3 base_color;
 uniform vec3 eye;
 uniform vec3 key_direction;   // unit, towards the key light (lighting.h)
 uniform vec3 fill_direction;
 uniform vec4 light_weights;   // ambient, key, fill, specular
 uniform float shininess;
-out vec4 frag_color;
+out vec3 lit_color;
 void main() {
-  vec3 n = normalize(world_normal);
-  vec3 v = normalize(eye - world_position);
+  vec3 n = normalize(normal);
+  vec3 v = normalize(eye - position);
   vec3 h = normalize(key_direction + v);
   float diffuse = max(dot(n, key_direction), 0.0);
   float fill = max(dot(n, fill_direction), 0.0);
   float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), shininess) : 0.0;
-  vec3 lit = base_color * (light_weights.x + light_weights.y * diffuse + light_weights.z * fill) +
-             vec3(light_weights.w * specular);
-  frag_color = vec4(min(lit, vec3(1.0)), 1.0);
+  lit_color = min(color * (light_weights.x + light_weights.y * diffuse + light_weights.z * fill) +
+                  vec3(light_weights.w * specular), vec3(1.0));
+  gl_Position = view_projection * vec4(position, 1.0);
 }
+)";
+
+inline constexpr const char* kSceneFragment = R"(#version 330 core
+in vec3 lit_color;
+out vec4 frag_color;
+void main() { frag_color = vec4(lit_color, 1.0); }
 )";
 
 inline constexpr const char* kOverlayVertex = R"(#version 330 core
