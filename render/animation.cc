@@ -176,9 +176,13 @@ void Animation::Compose(double t, std::vector<TileDrawList>* draw_lists) const {
     list.overlay.Clear();
     DrawText(tile, pose, &list.overlay);
     charts_[i].Draw(tile.chart_area, t, &list.overlay);
-    // A thin line between neighbouring tiles.
-    if (tile.viewport.x + tile.viewport.width < settings_.width) {
-      list.overlay.Fill({tile.viewport.width - 2, 0, 2, tile.viewport.height}, {0.35f, 0.35f, 0.38f, 1.0f});
+    // Thin lines between neighbouring tiles.
+    const Rgba line{0.35f, 0.35f, 0.38f, 1.0f};
+    if (tile.viewport.x + 2 * tile.viewport.width <= settings_.width) {
+      list.overlay.Fill({tile.viewport.width - 2, 0, 2, tile.viewport.height}, line);
+    }
+    if (tile.viewport.y + 2 * tile.viewport.height <= settings_.height) {
+      list.overlay.Fill({0, tile.viewport.height - 2, tile.viewport.width, 2}, line);
     }
   }
 }
