@@ -27,4 +27,3 @@ add_library(slidelab_render
 )
 add_library(slidelab::render ALIAS slidelab_render)
 target_link_libraries(slidelab_render PUBLIC slidelab::core PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG)
-target_compile_definitions(slidelab_render PUBLIC SLIDELAB_WITH_RENDER=1)

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +33,7 @@ const std::string kFree = std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_
 const std::string kShort = " --set excitation.duration=2 --set excitation.tail=0 --set simulation.output_dt=0.01";
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("slidelab_render_command_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("slidelab_render_command_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -30,7 +31,7 @@ TEST(VideoEncoder, DecodedFrameMatchesTheRenderedOne) {
   settings.to = 2.0;
   const Animation animation({&free}, settings);
   FrameRenderer renderer(testing::TestContext(), settings.width, settings.height, 4);
-  const fs::path dir = fs::temp_directory_path() / "slidelab_video_encoder_test";
+  const fs::path dir = fs::temp_directory_path() / ("slidelab_video_encoder_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string mp4 = (dir / "clip.mp4").string();
   const std::vector<double> times = FrameTimes(settings.from, settings.to, 10.0, 1.0);
@@ -75,6 +76,7 @@ TEST(VideoEncoder, DecodedFrameMatchesTheRenderedOne) {
     EXPECT_LE(mean_abs, 2.5) << "frame " << k;
     EXPECT_GE(psnr, 32.0) << "frame " << k;
   }
+  fs::remove_all(dir);
 }
 
 TEST(VideoEncoder, MissingFfmpegIsAnEnvironmentError) {
