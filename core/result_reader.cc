@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -49,6 +50,36 @@ const nlohmann::json& Required(const nlohmann::json& j, const std::string& key, 
     throw InputError(path + ":1:1: key '" + key + "' is required in a slidelab result (is this a result JSON?)");
   }
   return j.at(key);
+}
+
+// The scenario mapping as it stands in the JSON text, preceded by as many newlines as it starts
+// lines down, so that the scenario loader's messages give the JSON file's own line numbers. Empty
+// when the key is not found as written by result_writer.
+std::string ScenarioTextInPlace(const std::string& text) {
+  const std::size_t key = text.find("\"scenario\"");
+  if (key == std::string::npos) return "";
+  const std::size_t open = text.find('{', key);
+  if (open == std::string::npos) return "";
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = open; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;  // an escaped character, perhaps a quote
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{') {
+      ++depth;
+    } else if (c == '}' && --depth == 0) {
+      const std::size_t lines_before = static_cast<std::size_t>(std::count(text.begin(), text.begin() + open, '\n'));
+      return std::string(lines_before, '\n') + text.substr(open, i + 1 - open) + "\n";
+    }
+  }
+  return "";
 }
 
 std::string RequiredString(const nlohmann::json& j, const std::string& key, const std::string& path,
@@ -179,9 +210,10 @@ Result ReadResult(const std::string& json_path) {
     throw InputError(json_path + ":" + KeyLocation(text, "scenario") + ": key 'scenario' must be a mapping (a resolved scenario)");
   }
   const std::filesystem::path folder = std::filesystem::path(json_path).parent_path();
-  // Messages about the scenario name the JSON file and "scenario" so the user finds the key.
-  result.scenario = LoadScenarioFromText(scenario_json.dump(2), json_path + " (key 'scenario')",
-                                         folder.empty() ? "." : folder.string());
+  // Read from the file's own text where possible, so that messages give its line numbers.
+  std::string scenario_text = ScenarioTextInPlace(text);
+  if (scenario_text.empty()) scenario_text = scenario_json.dump(2);
+  result.scenario = LoadScenarioFromText(scenario_text, json_path, folder.empty() ? "." : folder.string());
   result.events = ReadEvents(j, json_path, text);
   if (j.contains("settings") && j["settings"].is_object()) result.engine_info = nlohmann::ordered_json(j["settings"]);
   if (j.contains("wall_time_s") && j["wall_time_s"].is_number()) result.wall_time_s = j["wall_time_s"].get<double>();

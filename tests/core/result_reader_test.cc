@@ -82,6 +82,34 @@ TEST(ResultReader, MissingKeyIsNamed) {
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("key 'csv' is required")));
 }
 
+TEST(ResultReader, BadScenarioValueNamesTheJsonFilesLine) {
+  const Result written = ShortRun();
+  const fs::path dir = TempDir("bad_scenario");
+  const WrittenFiles files = WriteResult(written, Summarize(written), dir.string());
+  std::ifstream in(files.json);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  in.close();
+  // Make the first plate's mass negative, and remember the line it is on.
+  std::size_t mass_line = 0;
+  for (std::size_t i = 0; i < lines.size() && !mass_line; ++i) {
+    const std::string mass = "\"mass\": 4.44";
+    const std::size_t at = lines[i].find(mass);
+    if (at != std::string::npos) {
+      lines[i].replace(at, mass.size(), "\"mass\": -4.44");
+      mass_line = i + 1;
+    }
+  }
+  ASSERT_GT(mass_line, 0u);
+  std::string text;
+  for (const auto& line : lines) text += line + "\n";
+  WriteText(files.json, text);
+  EXPECT_THAT([&] { ReadResult(files.json); },
+              ::testing::ThrowsMessage<InputError>(::testing::AllOf(
+                  ::testing::HasSubstr(files.json + ":" + std::to_string(mass_line) + ":"),
+                  ::testing::HasSubstr("body.plates.0.mass"))));
+}
+
 TEST(ResultReader, BadCsvFieldNamesLineColumnAndChannel) {
   const Result written = ShortRun();
   const fs::path dir = TempDir("bad_csv");
