@@ -25,10 +25,14 @@ class OsMesaContext final : public GlContext {
   }
   std::string description() const override { return description_; }
   void set_description(std::string description) { description_ = std::move(description); }
-  // OSMesa needs a colour buffer to make a context current; drawing goes to FBOs, so it stays tiny.
-  std::vector<unsigned char> window_buffer = std::vector<unsigned char>(4 * 4 * 4);
+  bool MakeCurrent() {
+    return OSMesaMakeCurrent(context_, window_buffer_.data(), GL_UNSIGNED_BYTE, kWindowSize, kWindowSize);
+  }
 
  private:
+  // OSMesa needs a colour buffer to make a context current; drawing goes to FBOs, so it stays tiny.
+  static constexpr int kWindowSize = 4;
+  std::vector<unsigned char> window_buffer_ = std::vector<unsigned char>(kWindowSize * kWindowSize * 4);
   OSMesaContext context_;
   std::string description_;
 };
@@ -53,7 +57,7 @@ std::unique_ptr<GlContext> CreateOffscreenContext(const GlContextRequest& reques
   }
   using GetString = const unsigned char* (*)(unsigned int);
   auto holder = std::make_unique<OsMesaContext>(context, "");
-  if (!OSMesaMakeCurrent(context, holder->window_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+  if (!holder->MakeCurrent()) {
     throw RenderEnvironmentError("cannot make " + wanted + " current (OSMesaMakeCurrent failed)");
   }
   auto get_string = reinterpret_cast<GetString>(OSMesaGetProcAddress("glGetString"));
