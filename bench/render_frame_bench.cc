@@ -2,6 +2,7 @@
 // and without multisampling; composing the scene alone. Target (issue 6): 1280x720 without
 // multisampling at 60 frames/s or more. Run: build/bench/render_frame_bench
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <memory>
 
@@ -35,13 +36,22 @@ Study& TheStudy() {
   return study;
 }
 
-// Frames at successive times 1/30 s apart, as a render does.
+// CPU seconds of the whole process, every thread (llvmpipe rasterizes on its own threads).
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Frames at successive times 1/30 s apart, as a render does. Besides wall time, reports the CPU
+// time a frame costs over all threads: on a shared machine it is the steadier figure.
 void DrawAndReadBack(benchmark::State& state, int samples) {
   Study& study = TheStudy();
   FrameRenderer renderer(*study.context, 1280, 720, samples);
   std::vector<TileDrawList> tiles;
   Image image;
   double t = 5.0;
+  const double cpu_start = ProcessCpuSeconds();
   for (auto _ : state) {
     study.animation->Compose(t, &tiles);
     renderer.Draw(tiles);
@@ -50,6 +60,7 @@ void DrawAndReadBack(benchmark::State& state, int samples) {
     t += 1.0 / 30;
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (ProcessCpuSeconds() - cpu_start) / static_cast<double>(state.iterations());
 }
 
 void BM_Frame1280x720_NoMultisampling(benchmark::State& state) { DrawAndReadBack(state, 1); }
