@@ -3,8 +3,12 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(slidelab_core
   atomic_file.cc
   body_model.cc
+  compare_metrics.cc
+  compare_section.cc
+  compare_verdicts.cc
   linear_response.cc
   record_reader.cc
+  rigid_block_kernel.cc
   result.cc
   result_reader.cc
   result_writer.cc
@@ -15,6 +19,8 @@ add_library(slidelab_core
   sliding_solver.cc
   slip_integrator.cc
   summary.cc
+  analytic/rigid_block.cc
+  analytic/harmonic_response.cc
   table_motion.cc
   yaml_reader.cc
 )

@@ -1,1 +1,4 @@
-
+slidelab_add_test(cli_test cli_test.cc)
+add_dependencies(cli_test slidelab)
+slidelab_add_test(compare_command_test compare_command_test.cc)
+add_dependencies(compare_command_test slidelab)
