@@ -1,4 +1,4 @@
-# Google Benchmark programs (never timed tests).
+# Google Benchmark programs (never timed tests) and whole-command timing scripts (render_study.sh).
 add_executable(native_bench native_bench.cc)
 target_link_libraries(native_bench PRIVATE slidelab::engines benchmark::benchmark)
 target_compile_definitions(native_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -10,3 +10,8 @@ target_compile_definitions(physics_engine_bench PRIVATE SLIDELAB_SOURCE_DIR="${P
 
 add_executable(batch_bench batch_bench.cc)
 target_link_libraries(batch_bench PRIVATE slidelab_cli_lib benchmark::benchmark)
+if(TARGET slidelab::render)
+  add_executable(render_frame_bench render_frame_bench.cc)
+  target_link_libraries(render_frame_bench PRIVATE slidelab::render slidelab::engines benchmark::benchmark)
+  target_compile_definitions(render_frame_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -25,6 +25,12 @@ add_library(slidelab_cli_lib
 )
 find_package(Threads REQUIRED)
 target_link_libraries(slidelab_cli_lib PUBLIC slidelab::engines CLI11::CLI11 Threads::Threads)
+if(TARGET slidelab::render)
+  target_sources(slidelab_cli_lib PRIVATE render_command.cc)
+  target_link_libraries(slidelab_cli_lib PUBLIC slidelab::render)
+else()
+  target_sources(slidelab_cli_lib PRIVATE no_render_command.cc)
+endif()
 
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)

@@ -19,6 +19,7 @@ void AddEnginesCommand(CLI::App& app, Action* action);
 void AddCompareCommand(CLI::App& app, Action* action);
 void AddValidateCommand(CLI::App& app, Action* action);
 void AddBatchCommand(CLI::App& app, Action* action);
+void AddRenderCommand(CLI::App& app, Action* action);  // a stub when render is not compiled in
 
 // The options every scenario-reading verb shares.
 struct ScenarioOptions {

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::AddCompareCommand(app, &action);
   cli::AddValidateCommand(app, &action);
   cli::AddBatchCommand(app, &action);
+  cli::AddRenderCommand(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -19,6 +19,7 @@ add_library(slidelab_core
   rigid_block_kernel.cc
   slammer_scheme.cc
   result.cc
+  result_reader.cc
   result_writer.cc
   scenario.cc
   scenario_json.cc

@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test program per source file, mirroring core/ and engines/.
 function(slidelab_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE slidelab::engines GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE slidelab::engines GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SLIDELAB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -16,3 +16,4 @@ add_subdirectory(core)
 add_subdirectory(engines)
 add_subdirectory(cli)
 add_subdirectory(agreement)
+add_subdirectory(render)
