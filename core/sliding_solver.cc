@@ -391,7 +391,13 @@ void Solver::Commit(const State& to) {
   if (h > 0.0) {
     energy_damping_ += HermiteIntegral(look_.damping_power, look_.damping_power_rate, next_look_.damping_power,
                                        next_look_.damping_power_rate, h);
-    if (phase_ == Phase::kStick) {
+    if (phase_ == Phase::kStick && n_ == 0) {
+      // A sticking rigid block: F = M_t (a - g_x), so int F v dt = M_t (v^2/2 - g_x u) exactly. (Under
+      // the decoupled a_eq, whose v carries the body's modes, the quadrature would cost 1e-4.)
+      const TableSample& a = TableAt(state_.t, state_.side());
+      const TableSample& b = TableAt(to.t, to.side());
+      energy_input_ += mt_ * (0.5 * (b.v * b.v - a.v * a.v) - gx_ * (b.u - a.u));
+    } else if (phase_ == Phase::kStick) {
       energy_input_ += HermiteIntegral(look_.input_power, look_.input_power_rate, next_look_.input_power,
                                        next_look_.input_power_rate, h);
     } else {

@@ -36,6 +36,15 @@ std::vector<BalanceCase> BalanceCases() {
                                              {"interface.incline_deg", "10"}, {"interface.sliding", "downslope-only"},
                                              {"excitation.duration", "8"}});
     cases.push_back({"slope_downslope", engine, slope});
+    // A real record (Northridge RRS-228, 10 s of it): broadband, so the decoupled a_eq carries the
+    // body's modes into the block's energy terms.
+    Scenario record = ReferenceStudy("free");
+    record.excitation = LoadScenarioFromText(
+        "name: r\nbody: {kind: rigid, base: {mass: 1, size: [1, 1, 1]}}\ninterface: {condition: free, friction: {static: 0.2}}\n"
+        "excitation: {kind: record, format: column, units: g, dt: 0.01, duration: 10, tail: 2, file: " +
+            testing::SharedPath("records/Northridge1994_RRS-228") + "}\n", "r.yaml", ".").excitation;
+    record.interface.friction.static_coefficient = record.interface.friction.kinetic_coefficient = 0.2;
+    cases.push_back({"record", engine, record});
     Scenario velocity = ReferenceStudy("free", {{"excitation.duration", "6"}});
     velocity.interface.friction = {FrictionLaw::kVelocityDependent, 0, 0, 0.40, 0.30, 20.0};
     cases.push_back({"velocity_dependent", engine, velocity});
