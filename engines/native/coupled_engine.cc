@@ -13,11 +13,7 @@ class CoupledEngine : public Engine {
     return "base and flexible body solved together (Botero and Romo's formulation), exact stick/slip phases";
   }
   std::optional<std::string> CannotRun(const Scenario& scenario) const override {
-    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
-      return std::string("simulation.scheme slammer is implemented for the newmark engine only so far; ") +
-             "use scheme exact for " + name();
-    }
-    return std::nullopt;
+    return FlexibleFormulationCannotRun(name(), scenario);
   }
 
  protected:

@@ -15,11 +15,7 @@ class DecoupledEngine : public Engine {
     return "fixed-base response, then a rigid block driven by its equivalent acceleration";
   }
   std::optional<std::string> CannotRun(const Scenario& scenario) const override {
-    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
-      return std::string("simulation.scheme slammer is implemented for the newmark engine only so far; ") +
-             "use scheme exact for " + name();
-    }
-    return std::nullopt;
+    return FlexibleFormulationCannotRun(name(), scenario);
   }
 
  protected:

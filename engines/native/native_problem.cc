@@ -21,6 +21,13 @@ SlidingProblem RigidProblem(const Scenario& scenario) {
   return problem;
 }
 
+std::optional<std::string> FlexibleFormulationCannotRun(const std::string& engine, const Scenario& scenario) {
+  if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
+    return "simulation.scheme slammer is implemented for the newmark engine only so far; use scheme exact for " + engine;
+  }
+  return std::nullopt;
+}
+
 SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body) {
   SolverSettings settings;
   settings.output_dt = scenario.simulation.output_dt;

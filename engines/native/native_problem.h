@@ -1,6 +1,9 @@
 #pragma once
 // The scenario as the native solver's problem and settings, shared by the three formulations.
 
+#include <optional>
+#include <string>
+
 #include "core/scenario.h"
 #include "core/sliding_solver.h"
 
@@ -10,6 +13,8 @@ SlidingProblem NativeProblem(const Scenario& scenario);
 // The problem with the whole body lumped into a rigid block of the total mass.
 SlidingProblem RigidProblem(const Scenario& scenario);
 SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body);
+// Why decoupled or coupled cannot run a scenario (the slammer scheme is newmark's only, so far).
+std::optional<std::string> FlexibleFormulationCannotRun(const std::string& engine, const Scenario& scenario);
 // What every native result records of how it ran.
 nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSettings& settings, const SolverStats& stats);
 
