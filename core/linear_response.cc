@@ -107,13 +107,19 @@ LinearResponse::ComplexVector LinearResponse::ToModal(const Eigen::VectorXd& u, 
 void LinearResponse::ToPhysical(const ComplexVector& y, Eigen::VectorXd* u, Eigen::VectorXd* v) const {
   u->resize(n_);
   v->resize(n_);
-  // z = sum_j w_j Re(V_j y_j), in real arithmetic.
+  // z = sum_j w_j Re(V_j y_j), in real arithmetic on the raw column-major storage (a hot path).
   const int m = mode_count();
-  for (int i = 0; i < 2 * n_; ++i) {
+  const int rows = 2 * n_;
+  const double* vr = modes_real_.data();
+  const double* vi = modes_imag_.data();
+  const std::complex<double>* yp = y.data();
+  double* up = u->data();
+  double* vp = v->data();
+  for (int i = 0; i < rows; ++i) {
     double sum = 0.0;
-    for (int j = 0; j < m; ++j) sum += modes_real_(i, j) * y[j].real() - modes_imag_(i, j) * y[j].imag();
-    if (i < n_) (*u)[i] = sum;
-    else (*v)[i - n_] = sum;
+    for (int j = 0; j < m; ++j) sum += vr[i + j * rows] * yp[j].real() - vi[i + j * rows] * yp[j].imag();
+    if (i < n_) up[i] = sum;
+    else vp[i - n_] = sum;
   }
 }
 
@@ -124,15 +130,21 @@ void LinearResponse::Acceleration(const Eigen::VectorXd& u, const Eigen::VectorX
   std::array<double, 32> small;
   std::vector<double> large(n_ > 32 ? n_ : 0);
   double* load = n_ > 32 ? large.data() : small.data();
+  const double* c = damping_.data();
+  const double* k_matrix = stiffness_.data();
+  const double* m_inverse = mass_inverse_.data();
+  const double* up = u.data();
+  const double* vp = v.data();
   for (int k = 0; k < n_; ++k) {
     double sum = direction_[k] * f;
-    for (int l = 0; l < n_; ++l) sum -= damping_(k, l) * v[l] + stiffness_(k, l) * u[l];
+    for (int l = 0; l < n_; ++l) sum -= c[k + l * n_] * vp[l] + k_matrix[k + l * n_] * up[l];
     load[k] = sum;
   }
+  double* out = acc->data();
   for (int i = 0; i < n_; ++i) {
     double sum = 0.0;
-    for (int k = 0; k < n_; ++k) sum += mass_inverse_(i, k) * load[k];
-    (*acc)[i] = sum;
+    for (int k = 0; k < n_; ++k) sum += m_inverse[i + k * n_] * load[k];
+    out[i] = sum;
   }
 }
 
@@ -142,15 +154,30 @@ Eigen::RowVectorXcd LinearResponse::ModalRow(const Eigen::RowVectorXd& physical)
   return row;
 }
 
+namespace {
+// Re(a b) without forming the complex product.
+inline double RealOfProduct(std::complex<double> a, std::complex<double> b) { return a.real() * b.real() - a.imag() * b.imag(); }
+}  // namespace
+
 double LinearResponse::Project(const Eigen::RowVectorXcd& row, const ComplexVector& y) const {
   double sum = 0.0;
-  for (int j = 0; j < row.size(); ++j) sum += (row[j] * y[j]).real();
+  const std::complex<double>* r = row.data();
+  const std::complex<double>* yp = y.data();
+  for (int j = 0; j < row.size(); ++j) sum += RealOfProduct(r[j], yp[j]);
   return sum;
 }
 
 double LinearResponse::ProjectRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f) const {
   double sum = 0.0;
-  for (int j = 0; j < row.size(); ++j) sum += (row[j] * (lambda_[j] * y[j] + forcing_modal_[j] * f)).real();
+  const std::complex<double>* r = row.data();
+  const std::complex<double>* yp = y.data();
+  const std::complex<double>* l = lambda_.data();
+  const std::complex<double>* b = forcing_modal_.data();
+  for (int j = 0; j < row.size(); ++j) {
+    const std::complex<double> rate(RealOfProduct(l[j], yp[j]) + b[j].real() * f,
+                                    l[j].real() * yp[j].imag() + l[j].imag() * yp[j].real() + b[j].imag() * f);
+    sum += RealOfProduct(r[j], rate);
+  }
   return sum;
 }
 
