@@ -160,7 +160,8 @@ std::string CompareMarkdown(const CompareRun& run) {
     for (const auto* outcome : compared) {
       const auto& e = outcome->metrics->events;
       md << "\n- " << outcome->engine << ": " << e.matched << " of " << e.reference_events << " reference events matched, "
-         << e.missing << " missing, " << e.extra << " extra; mean shift " << Number(e.mean_shift) << " s";
+         << e.missing << " missing, " << e.extra << " extra; mean signed shift " << Number(e.mean_shift)
+         << " s (candidate later > 0), mean absolute shift " << Number(e.mean_abs_shift) << " s";
     }
     md << "\n";
   }
