@@ -12,6 +12,7 @@ add_library(slidelab_cli_lib
   compare_run.cc
   engines_command.cc
   modes_command.cc
+  gnuplot.cc
   modes_report.cc
   overlay_plot.cc
   progress_bar.cc

@@ -1,5 +1,7 @@
 #include "cli/overlay_plot.h"
 
+#include "cli/gnuplot.h"
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -11,16 +13,7 @@ namespace slidelab::cli {
 
 namespace {
 
-// gnuplot's enhanced text reads '_' as a subscript.
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~') out += "\\";
-    if (c == '\'') out += "''";
-    else out += c;
-  }
-  return out;
-}
+std::string Escape(const std::string& text) { return GnuplotEscape(text); }
 
 std::string Axis(const std::string& channel) {
   if (channel == "sliding_disp") return "sliding displacement (mm)";
@@ -32,8 +25,6 @@ std::string Axis(const std::string& channel) {
 }
 
 }  // namespace
-
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 void PlotOverlay(const std::string& title, const std::string& computed_label, const std::vector<double>& time,
                  const std::vector<OverlayChannel>& channels, const std::string& png_path) {
@@ -67,19 +58,7 @@ void PlotOverlay(const std::string& title, const std::string& computed_label, co
         fmt::arg("k", 3 + 2 * c), fmt::arg("name", Escape(channels[c].name)), fmt::arg("engine", Escape(computed_label)));
   }
   script += "unset multiplot\n";
-  std::FILE* gnuplot = popen("gnuplot 2>&1", "w");
-  if (!gnuplot) {
-    std::filesystem::remove(data_path);
-    throw std::runtime_error("gnuplot cannot be started");
-  }
-  std::fputs(script.c_str(), gnuplot);
-  const int status = pclose(gnuplot);
-  std::filesystem::remove(data_path);
-  if (status != 0 || !std::filesystem::exists(temporary)) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("gnuplot failed to draw " + png_path);
-  }
-  std::filesystem::rename(temporary, png_path);
+  DrawWithGnuplot(script, data_path, temporary, png_path);
 }
 
 }  // namespace slidelab::cli

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/gnuplot.h"
+
 namespace slidelab::cli {
 
 struct OverlayChannel {
@@ -13,9 +15,6 @@ struct OverlayChannel {
   std::vector<double> measured;   // SI, on the recording's times
   std::vector<double> computed;   // SI, on the same times
 };
-
-// True when gnuplot can be run.
-bool HaveGnuplot();
 
 // Writes `png_path` through a temporary name. Throws std::runtime_error when gnuplot fails.
 void PlotOverlay(const std::string& title, const std::string& computed_label, const std::vector<double>& time,

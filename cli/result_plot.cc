@@ -7,25 +7,13 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "cli/gnuplot.h"
 #include "core/error.h"
 
 namespace slidelab::cli {
 
 namespace {
-
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-// gnuplot's enhanced text reads '_' as a subscript.
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~') out += "\\";
-    if (c == '\'') out += "''";
-    else out += c;
-  }
-  return out;
-}
-
+std::string Escape(const std::string& text) { return GnuplotEscape(text); }
 }  // namespace
 
 void PlotResult(const Result& result, const std::string& png_path) {
@@ -64,17 +52,8 @@ void PlotResult(const Result& result, const std::string& png_path) {
         "unset multiplot\n",
         fmt::arg("out", temporary), fmt::arg("name", Escape(result.scenario.name)), fmt::arg("engine", Escape(result.engine)),
         fmt::arg("data", data_path), fmt::arg("plate", plate_plot));
-    std::FILE* gnuplot = popen("gnuplot 2>&1", "w");
-    if (!gnuplot) throw std::runtime_error("gnuplot cannot be started");
-    std::fputs(script.c_str(), gnuplot);
-    const int status = pclose(gnuplot);
-    std::filesystem::remove(data_path);
-    if (status != 0 || !std::filesystem::exists(temporary)) {
-      std::filesystem::remove(temporary);
-      throw std::runtime_error("gnuplot failed to draw " + png_path);
-    }
+    DrawWithGnuplot(script, data_path, temporary, png_path);
   }
-  std::filesystem::rename(temporary, png_path);
 }
 
 }  // namespace slidelab::cli
