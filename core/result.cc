@@ -57,6 +57,18 @@ std::vector<ChannelSpec> StandardChannels(int plate_count) {
   return channels;
 }
 
+void WriteEnergyColumns(const ChannelLayout& layout, const EnergyTerms& e, double* row) {
+  row[layout.energy_input] = e.input;
+  row[layout.energy_transmitted] = e.input - e.friction;
+  row[layout.energy_kinetic] = e.kinetic;
+  row[layout.energy_strain] = e.strain;
+  row[layout.energy_damping] = e.damping;
+  row[layout.energy_friction] = e.friction;
+  row[layout.energy_gravity] = e.gravity;
+  row[layout.energy_residual] = e.input + e.gravity - (e.kinetic - e.kinetic_initial) - (e.strain - e.strain_initial) -
+                                e.damping - e.friction;
+}
+
 std::string EventKindName(EventKind kind) { return kind == EventKind::kSlipStart ? "slip_start" : "slip_end"; }
 
 int Result::channel_index(const std::string& name) const {

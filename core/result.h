@@ -33,6 +33,17 @@ struct ChannelLayout {
   int count;
 };
 
+// The energy terms of one row (J), from which the derived columns follow.
+struct EnergyTerms {
+  double input = 0.0, kinetic = 0.0, kinetic_initial = 0.0, strain = 0.0, strain_initial = 0.0, damping = 0.0,
+         friction = 0.0, gravity = 0.0;
+};
+
+// Writes the eight energy columns of `row`: transmitted = input - friction and the residual
+// input + gravity - (kinetic - initial) - (strain - initial) - damping - friction (DESIGN.md), the
+// one place every engine takes them from.
+void WriteEnergyColumns(const ChannelLayout& layout, const EnergyTerms& energy, double* row);
+
 enum class EventKind { kSlipStart, kSlipEnd };
 
 struct Event {

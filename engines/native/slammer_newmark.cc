@@ -90,14 +90,7 @@ Result SlammerNewmark(const std::string& engine, const Scenario& scenario) {
     row[c.base_shear] = 0.0;
     row[c.rod_stress] = 0.0;
     row[c.sticking] = direction == 0 ? 1.0 : 0.0;
-    row[c.energy_input] = input_work;
-    row[c.energy_transmitted] = input_work - friction_work;
-    row[c.energy_kinetic] = kinetic;
-    row[c.energy_strain] = 0.0;
-    row[c.energy_damping] = 0.0;
-    row[c.energy_friction] = friction_work;
-    row[c.energy_gravity] = gravity;
-    row[c.energy_residual] = input_work + gravity - (kinetic - kinetic0) - friction_work;
+    WriteEnergyColumns(c, {input_work, kinetic, kinetic0, 0.0, 0.0, 0.0, friction_work, gravity}, row.data());
     rigid.AppendRow(row.data());
   }
   Result result = MakeResult(engine, scenario);

@@ -88,15 +88,9 @@ void ChannelRecorder::AppendRow(double t, const WorldState& before, const WorldS
   r[layout_.base_shear] = shear;
   r[layout_.rod_stress] = plan_.rod_stress_per_moment * moment;
   r[layout_.sticking] = sticking ? 1.0 : 0.0;
-  r[layout_.energy_input] = energy_input_;
-  r[layout_.energy_transmitted] = energy_input_ - energy_friction_;
-  r[layout_.energy_kinetic] = kinetic;
-  r[layout_.energy_strain] = strain;
-  r[layout_.energy_damping] = energy_damping_;
-  r[layout_.energy_friction] = energy_friction_;
-  r[layout_.energy_gravity] = energy_gravity_;
-  r[layout_.energy_residual] = energy_input_ + energy_gravity_ - (kinetic - initial_kinetic_) -
-                               (strain - initial_strain_) - energy_damping_ - energy_friction_;
+  WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
+                               energy_friction_, energy_gravity_},
+                     r);
   result_->AppendRow(r);
 }
 
