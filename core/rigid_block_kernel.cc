@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace slidelab {
 
@@ -38,6 +40,67 @@ double FirstStop(double c0, double c1, double c2, double h, double sign) {
   return best;
 }
 
+// The first index in [from, n) whose acceleration may lie outside the band the static limit holds,
+// or n. Sticking is the common state, so the band is scanned in blocks without a branch per sample.
+// The band is narrowed by a margin far above rounding, so every sample the interval test would find
+// unheld is flagged (a flagged sample that holds after all only costs one interval test).
+std::size_t FirstUnheld(const double* a, std::size_t from, std::size_t n, const RigidBlockParameters& p) {
+  const double margin = 1e-12 * (std::abs(p.gravity_along) + p.static_limit + 1.0);
+  const double low = p.gravity_along - p.static_limit + margin;  // below it: pushed downslope
+  const double high = p.downslope_only ? std::numeric_limits<double>::infinity()
+                                       : p.gravity_along + p.static_limit - margin;  // above it: upslope
+  // Pairs of doubles (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM), eight samples a block.
+  using Pair = double __attribute__((vector_size(16)));
+  using PairMask = long long __attribute__((vector_size(16)));
+  const Pair low_pair = {low, low}, high_pair = {high, high};
+  constexpr std::size_t kBlock = 8;
+  std::size_t j = from;
+  while (j + kBlock <= n) {
+    PairMask outside = {0, 0};
+    for (std::size_t k = 0; k < kBlock; k += 2) {
+      Pair values;
+      std::memcpy(&values, a + j + k, sizeof values);
+      outside |= (values < low_pair) | (values > high_pair);
+    }
+    if ((outside[0] | outside[1]) != 0) break;
+    j += kBlock;
+  }
+  while (j < n && a[j] >= low && a[j] <= high) ++j;
+  return j;
+}
+
+// True when sign * (c0 + c1 y + c2 y^2) stays above zero on (0, h]: no stop in the interval. Exact
+// comparisons without a division; an inconclusive case goes to FirstStop.
+bool StaysPositive(double c0, double c1, double c2, double h, double sign) {
+  const double p0 = sign * c0, p1 = sign * c1, p2 = sign * c2;
+  if (p0 + h * (p1 + h * p2) <= 0.0) return false;
+  // An interior minimum needs p2 > 0 and the vertex -p1 / (2 p2) inside (0, h); its value
+  // p0 - p1^2 / (4 p2) is positive when 4 p0 p2 > p1^2.
+  const bool vertex_inside = p2 > 0.0 && p1 < 0.0 && -p1 < 2.0 * p2 * h;
+  return !vertex_inside || 4.0 * p0 * p2 > p1 * p1;
+}
+
+// Slides from t_i through every whole interval in which the sliding velocity keeps its sign (the
+// common case while it slides: the same arithmetic as the general step, without its bookkeeping).
+// Returns the index of the first interval that needs the general step: a stop, or the last.
+std::size_t SlideThroughWholeIntervals(std::span<const double> a, std::size_t i, double dt, double inverse_dt,
+                                       double drive, int direction, double* s, double* sv, double* max_abs) {
+  double position = *s, velocity = *sv, peak = *max_abs;
+  const double dt_squared = dt * dt;
+  for (; i + 1 < a.size() && velocity != 0.0; ++i) {
+    const double rise = a[i + 1] - a[i];  // the table's acceleration change over the interval
+    const double b0 = drive - a[i];       // s'' at t_i
+    if (!StaysPositive(velocity, b0, -0.5 * rise * inverse_dt, dt, direction)) break;
+    position += dt * velocity + dt_squared * (0.5 * b0 - rise / 6.0);
+    velocity += dt * (b0 - 0.5 * rise);
+    peak = std::max(peak, std::abs(position));
+  }
+  *s = position;
+  *sv = velocity;
+  *max_abs = peak;
+  return i;
+}
+
 }  // namespace
 
 RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const RigidBlockParameters& p,
@@ -53,8 +116,12 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
   double s = 0.0, sv = 0.0;
   int direction = 0;  // 0 sticking, else sign of s'
   const std::size_t n = a.size();
+  const double inverse_dt = 1.0 / dt;
   auto track = [&](double value) { out.max_abs = std::max(out.max_abs, std::abs(value)); };
   for (std::size_t i = 0; i + 1 <= n; ++i) {
+    if (direction != 0) {
+      i = SlideThroughWholeIntervals(a, i, dt, inverse_dt, gx - direction * p.kinetic_limit, direction, &s, &sv, &out.max_abs);
+    }
     // The interval [t_i, t_i + dt] with a = a0 + slope x; past the last sample the table rests.
     const bool last = i + 1 == n;
     const double a0 = a[i];
@@ -64,9 +131,14 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
       const double a1 = a[i + 1];
       const bool holds_down = gx - a0 <= p.static_limit && gx - a1 <= p.static_limit;
       const bool holds_up = p.downslope_only || (a0 - gx <= p.static_limit && a1 - gx <= p.static_limit);
-      if (holds_down && holds_up) continue;
+      if (holds_down && holds_up) {
+        // Every interval up to the next sample the limit cannot hold sticks too: jump to the one
+        // ending there (the loop's ++i lands on it).
+        i = FirstUnheld(a.data(), i + 2, n, p) - 2;
+        continue;
+      }
     }
-    const double slope = last ? 0.0 : (a[i + 1] - a0) / dt;
+    const double slope = last ? 0.0 : (a[i + 1] - a0) * inverse_dt;
     double x = 0.0;  // time into the interval
     const double h = last ? 0.0 : dt;
     while (true) {
@@ -115,7 +187,8 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
       }
       const double span = h - x;
       // s'(x + y) = sv + b0 y - slope y^2 / 2.
-      const double stop = FirstStop(sv, b0, -0.5 * slope, span, direction);
+      const double stop =
+          StaysPositive(sv, b0, -0.5 * slope, span, direction) ? -1.0 : FirstStop(sv, b0, -0.5 * slope, span, direction);
       const double y = stop > 0.0 ? stop : span;
       s += y * (sv + y * (0.5 * b0 - slope * y / 6.0));
       sv = stop > 0.0 ? 0.0 : sv + y * (b0 - 0.5 * slope * y);
