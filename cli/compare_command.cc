@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/compare_plots.h"
+#include "cli/gnuplot.h"
 #include "cli/compare_report.h"
 #include "cli/compare_run.h"
 #include "core/error.h"
@@ -81,7 +82,7 @@ int Compare(const CompareOptions& options) {
   std::vector<CompareRun> runs;
   for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out));
 
-  const bool plots = !options.no_plots && GnuplotAvailable();
+  const bool plots = !options.no_plots && HaveGnuplot();
   for (auto& run : runs) {
     if (options.no_plots) run.plots_note = "Plots not drawn (--no-plots).";
     else if (!plots) run.plots_note = "Plots not drawn: gnuplot is not installed (apt-get install gnuplot-nox).";

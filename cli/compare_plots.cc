@@ -1,5 +1,7 @@
 #include "cli/compare_plots.h"
 
+#include "cli/gnuplot.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -85,19 +87,7 @@ void RunGnuplot(const std::string& script, const std::string& png_path, int widt
   const std::string full = fmt::format(
       "set terminal pngcairo size {},{} noenhanced font 'Sans,11'\nset output '{}'\nset grid\n", width, height, temporary) +
       script;
-  // gnuplot's own messages (e.g. "empty y range" for a body that never slides) go to a log, shown
-  // only when it fails.
-  const std::string log = png_path + ".gnuplot.log";
-  std::FILE* gnuplot = popen(("gnuplot >'" + log + "' 2>&1").c_str(), "w");
-  if (!gnuplot) throw std::runtime_error("gnuplot cannot be started");
-  std::fputs(full.c_str(), gnuplot);
-  const int status = pclose(gnuplot);
-  if (status != 0 || !std::filesystem::exists(temporary)) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("gnuplot failed to draw " + png_path + " (its messages are in " + log + ")");
-  }
-  std::filesystem::remove(log);
-  std::filesystem::rename(temporary, png_path);
+  DrawWithGnuplot(full, "", temporary, png_path);
 }
 
 // "plot" arguments: one curve per series for column `y` (a gnuplot expression such as "2" or "($2*2)").
@@ -188,8 +178,6 @@ std::string FullAndZoom(const std::string& title, const std::string& ylabel, con
 }
 
 }  // namespace
-
-bool GnuplotAvailable() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 std::string EngineColour(const std::string& engine) {
   if (engine == "coupled") return "#1f77b4";

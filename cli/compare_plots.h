@@ -9,8 +9,6 @@
 
 namespace slidelab::cli {
 
-bool GnuplotAvailable();
-
 // The colour (#rrggbb) of an engine, the same in every plot.
 std::string EngineColour(const std::string& engine);
 // Its dash type (gnuplot dt) when it is not the reference, which is drawn solid and thicker.
