@@ -18,6 +18,8 @@ add_library(slidelab_core
   record_reader.cc
   rigid_block_kernel.cc
   slammer_scheme.cc
+  slammer_decoupled.cc
+  slammer_coupled.cc
   result.cc
   result_reader.cc
   result_writer.cc
