@@ -13,6 +13,7 @@ add_library(slidelab_engines
   native/equivalent_motion.cc
   native/newmark_engine.cc
   native/slammer_newmark.cc
+  native/slammer_flexible.cc
   native/decoupled_engine.cc
   native/coupled_engine.cc
   native/native_engines.cc

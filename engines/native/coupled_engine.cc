@@ -1,6 +1,7 @@
 // coupled: the base and the flexible body solved together (the study's formulation, DESIGN.md).
 #include "engines/native/native_engines.h"
 #include "engines/native/native_problem.h"
+#include "engines/native/slammer_flexible.h"
 
 namespace slidelab {
 
@@ -18,6 +19,7 @@ class CoupledEngine : public Engine {
 
  protected:
   Result DoRun(const Scenario& scenario) const override {
+    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerFlexible(name(), scenario);
     const SlidingProblem problem = NativeProblem(scenario);
     const SolverSettings settings = NativeSettings(scenario, problem.body);
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);

@@ -3,6 +3,7 @@
 #include "engines/native/equivalent_motion.h"
 #include "engines/native/native_engines.h"
 #include "engines/native/native_problem.h"
+#include "engines/native/slammer_flexible.h"
 
 namespace slidelab {
 
@@ -20,6 +21,7 @@ class DecoupledEngine : public Engine {
 
  protected:
   Result DoRun(const Scenario& scenario) const override {
+    if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerFlexible(name(), scenario);
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
     // 1. The body on a fixed base.
     SlidingProblem fixed = NativeProblem(scenario);

@@ -1,6 +1,7 @@
 #include "engines/native/native_problem.h"
 
 #include "core/body_model.h"
+#include "engines/native/slammer_flexible.h"
 
 namespace slidelab {
 
@@ -22,9 +23,7 @@ SlidingProblem RigidProblem(const Scenario& scenario) {
 }
 
 std::optional<std::string> FlexibleFormulationCannotRun(const std::string& engine, const Scenario& scenario) {
-  if (scenario.simulation.scheme == IntegrationScheme::kSlammer) {
-    return "simulation.scheme slammer is implemented for the newmark engine only so far; use scheme exact for " + engine;
-  }
+  if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerFlexibleCannotRun(engine, scenario);
   return std::nullopt;
 }
 

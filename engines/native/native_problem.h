@@ -13,7 +13,7 @@ SlidingProblem NativeProblem(const Scenario& scenario);
 // The problem with the whole body lumped into a rigid block of the total mass.
 SlidingProblem RigidProblem(const Scenario& scenario);
 SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body);
-// Why decoupled or coupled cannot run a scenario (the slammer scheme is newmark's only, so far).
+// Why decoupled or coupled cannot run a scenario (the slammer scheme: a modal body, one way).
 std::optional<std::string> FlexibleFormulationCannotRun(const std::string& engine, const Scenario& scenario);
 // What every native result records of how it ran.
 nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSettings& settings, const SolverStats& stats);

@@ -40,11 +40,12 @@ TEST(SlammerScheme, DiffersFromTheExactSchemeByAFewPercent) {
   EXPECT_GT(std::abs(slammer - exact), 1e-4);
 }
 
-TEST(SlammerScheme, OtherFormulationsRefuseItWithAReason) {
+TEST(SlammerScheme, FlexibleFormulationsRefuseItForARigidBody) {
+  // Their slammer scheme is SLAMMER's one-mode sliding mass (slammer_flexible_test.cc).
   for (const char* engine : {"decoupled", "coupled"}) {
     const auto reason = EngineRegistry::Global().Get(engine).CannotRun(PetroliaOneWay("slammer"));
     ASSERT_TRUE(reason.has_value()) << engine;
-    EXPECT_NE(reason->find("newmark engine only"), std::string::npos) << *reason;
+    EXPECT_NE(reason->find("body.kind modal"), std::string::npos) << *reason;
     EXPECT_THROW(EngineRegistry::Global().Get(engine).Run(PetroliaOneWay("slammer")), UnsupportedError);
   }
 }
