@@ -2,6 +2,7 @@
 // fitted together: the friction coefficients and the damping ratio the recordings were made with are
 // recovered, and the calibrated scenarios load back.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -31,7 +32,7 @@ std::vector<Override> Truth() {
 class Calibrate : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("slidelab_calibrate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() / ("slidelab_calibrate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,6 +1,7 @@
 // slidelab validate against synthetic recordings (tests/support/synthetic_lab.h): the report, the lag,
 // the overlay plots, and bad recordings refused with exit 2 before anything is written.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -32,7 +33,7 @@ std::string SetTruth() {
 class Validate : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("slidelab_validate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() / ("slidelab_validate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
