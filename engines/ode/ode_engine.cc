@@ -16,7 +16,13 @@ class OdeEngine : public Engine {
   std::string name() const override { return "ode"; }
   std::string description() const override { return OdeEngineDescription(); }
   std::optional<std::string> CannotRun(const Scenario& scenario) const override {
-    return PhysicsEngineCannotRun(name(), scenario);
+    if (auto reason = PhysicsEngineCannotRun(name(), scenario)) return reason;
+    if (ReadOdeSettings(scenario).exact_step_with_corners && scenario.interface.condition == InterfaceCondition::kFree) {
+      return "engines.ode.stepper world with engines.ode.base_rotation free: dWorldStep's exact LCP cannot hold "
+             "the four corner contacts of the base's face (on the free study its friction dropped out at some "
+             "of them: 5,435 slip episodes where the native model has 9); use stepper quick (or auto)";
+    }
+    return std::nullopt;
   }
 
  protected:

@@ -14,8 +14,11 @@ SectionSpec OdeSection() {
   spec.doc = "ODE 0.16 (double precision) rigid bodies and joints on a kinematic table";
   spec.options = {
       {"step", 1e-4, "s, fixed engine step; must divide simulation.output_dt", {}, 1e-6, 1e-2},
-      {"stepper", std::string("world"), "world: dWorldStep (exact LCP); quick: dWorldQuickStep (iterative)",
-       {"world", "quick"}, std::nullopt, std::nullopt},
+      {"stepper", std::string("auto"),
+       "world: dWorldStep (exact LCP); quick: dWorldQuickStep (iterative); auto: world for the rotation-free base "
+       "(one merged contact), quick when base_rotation is free (dWorldStep cannot hold the four corner contacts of "
+       "the base's face: its friction drops out at some of them and the base slips)",
+       {"auto", "world", "quick"}, std::nullopt, std::nullopt},
       {"quick_iterations", 50.0, "dWorldQuickStep iterations (at least 50)", {}, 50.0, 10000.0},
       {"cfm", 1e-6, "global constraint force mixing (1e-10 gives LCP internal errors on redundant box contacts; "
                     "1e-3 makes sticking compliant)", {}, 1e-9, 1e-3},
@@ -32,12 +35,14 @@ SectionSpec OdeSection() {
 OdeSettings ReadOdeSettings(const Scenario& scenario) {
   OdeSettings settings;
   settings.step = SectionNumber(scenario, kSection, "step");
-  settings.quick_step = SectionText(scenario, kSection, "stepper") == "quick";
+  settings.base_rotation_free = SectionText(scenario, kSection, "base_rotation") == "free";
+  const std::string stepper = SectionText(scenario, kSection, "stepper");
+  settings.quick_step = stepper == "quick" || (stepper == "auto" && settings.base_rotation_free);
+  settings.exact_step_with_corners = stepper == "world" && settings.base_rotation_free;
   settings.quick_iterations = static_cast<int>(std::lround(SectionNumber(scenario, kSection, "quick_iterations")));
   settings.cfm = SectionNumber(scenario, kSection, "cfm");
   settings.friction_cfm = SectionNumber(scenario, kSection, "friction_cfm");
   settings.erp = SectionNumber(scenario, kSection, "erp");
-  settings.base_rotation_free = SectionText(scenario, kSection, "base_rotation") == "free";
   return settings;
 }
 

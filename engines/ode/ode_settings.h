@@ -16,6 +16,8 @@ struct OdeSettings {
   double friction_cfm = 0.0;      // CFM of the contact's friction rows (ODE's slip1/slip2)
   double erp = 0.2;               // global error reduction parameter
   bool base_rotation_free = false;  // false: the base slides without rocking (the native model)
+  // stepper world asked for with base_rotation free: refused (OdeEngine::CannotRun says why).
+  bool exact_step_with_corners = false;
 };
 
 SectionSpec OdeSection();

@@ -87,8 +87,11 @@ void OdeWorld::Impl::Translate(double table_start, double table_vel_start) {
   rotation_free = !settings.base_rotation_free || plan.fixed_base;
   // ODE's contact is a spring of stiffness ERP / (step CFM): start the base at the depth where it carries
   // the body's weight, so the run does not begin with the base dropping onto the table.
-  const double rest_depth =
-      plan.fixed_base || settings.erp <= 0.0 ? 0.0 : plan.normal_force * plan.step * settings.cfm / settings.erp;
+  // A rocking base rests on the four corners of its face, four such springs side by side.
+  const double contact_springs = rotation_free ? 1.0 : 4.0;
+  const double rest_depth = plan.fixed_base || settings.erp <= 0.0
+                                ? 0.0
+                                : plan.normal_force * plan.step * settings.cfm / settings.erp / contact_springs;
   const double base_half_height = 0.5 * plan.base_size[2];
   const double base_z = base_half_height - rest_depth;
   base = dBodyCreate(world);

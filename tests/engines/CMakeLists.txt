@@ -12,6 +12,7 @@ target_compile_definitions(engine_availability_test PRIVATE
 if(SLIDELAB_WITH_BULLET OR SLIDELAB_WITH_ODE)
   slidelab_add_test(physics_engine_agreement_test physics_engine_agreement_test.cc)
   slidelab_add_test(physics_capabilities_test physics_capabilities_test.cc)
+  target_compile_definitions(physics_capabilities_test PRIVATE SLIDELAB_TEST_ODE=$<BOOL:${SLIDELAB_WITH_ODE}>)
   slidelab_add_test(physics_energy_test physics_energy_test.cc)
 endif()
 slidelab_add_test(modal_body_test modal_body_test.cc)
