@@ -12,6 +12,7 @@ add_library(slidelab_engines
   native/native_problem.cc
   native/equivalent_motion.cc
   native/newmark_engine.cc
+  native/sampled_rows.cc
   native/slammer_newmark.cc
   native/slammer_flexible.cc
   native/decoupled_engine.cc

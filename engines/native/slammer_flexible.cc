@@ -9,6 +9,7 @@
 #include "core/body_model.h"
 #include "core/slammer_flexible.h"
 #include "core/table_motion.h"
+#include "engines/native/sampled_rows.h"
 #include "engines/native/slammer_newmark.h"
 
 namespace slidelab {
@@ -63,39 +64,34 @@ Result SlammerFlexible(const std::string& formulation, const Scenario& scenario)
   // Rows at every sample, then the tail at the same dt holding SLAMMER's final displacements (it
   // stops at the record's end).
   const std::size_t samples = out.sliding.size();
-  const auto rows = static_cast<std::size_t>(std::floor(scenario.excitation.end_time() / dt + 1e-9)) + 1;
+  const std::size_t rows = SampledRowCount(scenario, dt);
   result.Reserve(rows);
   std::vector<double> row(c.count, 0.0);
   const double ratio = mode.participation / mode.total_mass;  // L / M_t
-  double input_work = 0.0, friction_work = 0.0, damping_work = 0.0;
+  TrapezoidSum input_work, friction_work, damping_work;
+  SampledSlipEvents events;
   double kinetic0 = 0.0, strain0 = 0.0, gravity_origin = 0.0;
-  double previous_power_in = 0.0, previous_power_friction = 0.0, previous_power_damping = 0.0;
-  int previous_direction = 0;
   for (std::size_t i = 0; i < rows; ++i) {
     const double t = static_cast<double>(i) * dt;
     const std::size_t k = std::min(i, samples - 1);
     const bool in_record = i < samples;
-    const double s = out.sliding[k], q = out.modal_disp[k];
-    const double sv = in_record ? out.sliding_vel[k] : 0.0, sa = in_record ? out.sliding_acc[k] : 0.0;
+    SampledSlip sample{t, table.acceleration(t), table.velocity(t), table.displacement(t), out.sliding[k],
+                       in_record ? out.sliding_vel[k] : 0.0, in_record ? out.sliding_acc[k] : 0.0};
+    const double q = out.modal_disp[k];
     const double qv = in_record ? out.modal_vel[k] : 0.0, qa = in_record ? out.modal_acc[k] : 0.0;
-    const double a_g = table.acceleration(t), v_g = table.velocity(t), u_g = table.displacement(t);
+    const double s = sample.sliding_disp, sv = sample.sliding_vel;
     // Total momentum of block and mode: M_t (a_g + s'') + L q'' = F + M_t g_x (for decoupled, the
     // block's M_t (a_eq + s'') with a_eq = a_g + (L / M_t) q'', the same expression).
-    const double friction = mode.total_mass * (a_g + sa) + mode.participation * qa - mode.total_mass * gx;
+    sample.friction_force = mode.total_mass * (sample.table_acc + sample.sliding_acc) + mode.participation * qa -
+                            mode.total_mass * gx;
+    sample.normal_force = scenario.normal_force();
     // Coupled: the whole body in the absolute frame. Decoupled: the block under the equivalent
     // motion, as the exact decoupled engine reports it (strain and damping stay in the body).
-    const double v_drive = coupled ? v_g : v_g + ratio * qv;
-    const double u_drive = coupled ? u_g : u_g + ratio * q;
-    const double power_in = friction * v_drive, power_friction = -friction * sv;
-    const double power_damping = coupled ? mode.damping * qv * qv : 0.0;
-    if (i > 0) {
-      input_work += 0.5 * dt * (power_in + previous_power_in);
-      friction_work += 0.5 * dt * (power_friction + previous_power_friction);
-      damping_work += 0.5 * dt * (power_damping + previous_power_damping);
-    }
-    previous_power_in = power_in;
-    previous_power_friction = power_friction;
-    previous_power_damping = power_damping;
+    const double v_drive = coupled ? sample.table_vel : sample.table_vel + ratio * qv;
+    const double u_drive = coupled ? sample.table_disp : sample.table_disp + ratio * q;
+    input_work.Add(sample.friction_force * v_drive, dt);
+    friction_work.Add(-sample.friction_force * sv, dt);
+    damping_work.Add(coupled ? mode.damping * qv * qv : 0.0, dt);
     const double base_vel = v_drive + sv;
     const double kinetic = coupled ? 0.5 * mode.total_mass * base_vel * base_vel + mode.participation * base_vel * qv +
                                          0.5 * mode.modal_mass * qv * qv
@@ -107,29 +103,15 @@ Result SlammerFlexible(const std::string& formulation, const Scenario& scenario)
       strain0 = strain;
       gravity_origin = gravity_position;
     }
-    const int direction = sv > 0 ? 1 : (sv < 0 ? -1 : 0);
-    if (direction != previous_direction) {
-      if (previous_direction != 0) result.events.push_back({t, EventKind::kSlipEnd, previous_direction});
-      if (direction != 0) result.events.push_back({t, EventKind::kSlipStart, direction});
-      previous_direction = direction;
-    }
-    row[c.time] = t;
-    row[c.table_acc] = a_g;
-    row[c.table_vel] = v_g;
-    row[c.table_disp] = u_g;
-    row[c.sliding_disp] = s;
-    row[c.sliding_vel] = sv;
-    row[c.base_acc] = a_g + sa;
+    events.Observe(t, sv, &result.events);
+    WriteSampledSlipColumns(c, sample, row.data());
     // The top's absolute acceleration: on the sliding base (coupled), on the fixed base (decoupled).
-    row[c.plate_acc(0)] = (coupled ? a_g + sa : a_g) + qa;
+    row[c.plate_acc(0)] = (coupled ? sample.table_acc + sample.sliding_acc : sample.table_acc) + qa;
     row[c.plate_disp(0)] = q;
-    row[c.friction_force] = friction;
-    row[c.normal_force] = scenario.normal_force();
     row[c.base_shear] = mode.stiffness * q + mode.damping * qv;
     row[c.rod_stress] = 0.0;
-    row[c.sticking] = direction == 0 ? 1.0 : 0.0;
-    WriteEnergyColumns(c, {input_work, kinetic, kinetic0, strain, strain0, damping_work, friction_work,
-                           gx * (gravity_position - gravity_origin)},
+    WriteEnergyColumns(c, {input_work.total(), kinetic, kinetic0, strain, strain0, damping_work.total(),
+                           friction_work.total(), gx * (gravity_position - gravity_origin)},
                        row.data());
     result.AppendRow(row.data());
   }
@@ -156,8 +138,7 @@ Result SlammerFlexible(const std::string& formulation, const Scenario& scenario)
   result.engine_info["gravity"] = "enters through ky only: SLAMMER's mode feels no g sin(theta) (its angle is 0)";
   result.engine_info["plates"] = coupled ? "plate1 is the top of the sliding mass (SLAMMER's u), on the sliding base"
                                          : "plate1 is the fixed-base response (SLAMMER's u; the decoupling assumption)";
-  result.engine_info["rows"] = "at every record sample; the tail holds SLAMMER's final state (it stops at the record's end)";
-  result.engine_info["events"] = "at the sample where the block's velocity leaves or returns to zero (the scheme's resolution)";
+  NoteSampledRowsAndEvents(&result.engine_info);
   result.engine_info["energy"] = coupled ? "trapezoid integrals of the sampled forces and states of block and mode; the "
                                            "scheme does not balance energy exactly"
                                          : "of the block under the equivalent motion, trapezoid integrals of the sampled "
