@@ -152,7 +152,22 @@ std::string WriteSuite(int records, const std::vector<std::string>& engines) {
   return path;
 }
 
-// Args: records, engines (1: newmark; 3: newmark, decoupled, coupled), on the built-in rigid base.
+// The flexible base of the 3-engine suite: a slope's sliding mass as one shear-beam mode
+// (body.kind modal, H 20 m, Vs 300 m/s: T = 0.27 s, 5 % damping), on a horizontal plane with
+// downslope-only sliding, the usual Newmark slope convention. On a rigid body decoupled and
+// coupled reduce to newmark, which would make the 3-engine figure meaningless.
+std::string WriteSlopeScenario() {
+  const std::string path = (BenchDir() / "slope.yaml").string();
+  std::ofstream(path) << "name: slope\n"
+                         "body: {kind: modal, height: 20, shear_wave_velocity: 300, damping: {ratio: 0.05}}\n"
+                         "interface: {condition: free, sliding: downslope-only, friction: {static: 0.1, kinetic: 0.1}}\n"
+                         "excitation: {kind: pulse, amplitude: 0.0, length: 1.0}\n"
+                         "simulation: {output_dt: 0.01}\n";
+  return path;
+}
+
+// Args: records, engines (1: newmark on the built-in rigid base; 3: newmark, decoupled, coupled on
+// the modal slope above).
 void BM_Batch(benchmark::State& state) {
   const int records = static_cast<int>(state.range(0));
   const std::vector<std::string> engines = state.range(1) == 1 ? std::vector<std::string>{"newmark"}
@@ -160,6 +175,7 @@ void BM_Batch(benchmark::State& state) {
   cli::BatchOptions options;
   options.manifest = WriteSuite(records, engines);
   options.out = (BenchDir() / "out").string();
+  if (engines.size() == 3) options.scenario = WriteSlopeScenario();
   options.progress = false;
   for (auto _ : state) {
     state.PauseTiming();
@@ -169,7 +185,7 @@ void BM_Batch(benchmark::State& state) {
   }
   state.counters["cases"] = static_cast<double>(records) * 3 * static_cast<double>(engines.size());
 }
-BENCHMARK(BM_Batch)->Args({2000, 1})->Args({200, 3})->Args({2000, 3})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Batch)->Args({2000, 1})->Args({20, 3})->Args({200, 3})->Args({2000, 3})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace slidelab
