@@ -2,6 +2,7 @@ add_library(slidelab_cli_lib
   batch_cases.cc
   batch_command.cc
   batch_kmax.cc
+  batch_modal.cc
   batch_manifest.cc
   batch_results.cc
   batch_runner.cc

@@ -12,6 +12,9 @@ add_library(slidelab_core
   levenberg_marquardt.cc
   linear_response.cc
   cosmos_record.cc
+  damped_mode.cc
+  modal_sliding_kernel.cc
+  switch_curve.cc
   intensity_measures.cc
   knet_record.cc
   record_numbers.cc
