@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "cli/batch_kmax.h"
+#include "cli/batch_modal.h"
 #include "core/error.h"
+#include "core/modal_sliding_kernel.h"
 #include "core/record_reader.h"
 #include "core/result_writer.h"
 #include "core/rigid_block_kernel.h"
@@ -68,6 +70,50 @@ bool KernelCanRun(const Scenario& scenario) {
          scenario.interface.friction.law == FrictionLaw::kCoulomb;
 }
 
+std::vector<double> Scaled(const LoadedRecord& record, double factor) {
+  std::vector<double> acceleration(record.acceleration.size());
+  for (std::size_t i = 0; i < acceleration.size(); ++i) acceleration[i] = record.acceleration[i] * factor;
+  return acceleration;
+}
+
+void RunNewmarkKernel(const Scenario& scenario, const std::vector<double>& acceleration, double dt, ResultRow* row) {
+  const double theta = scenario.incline_rad();
+  RigidBlockParameters block;
+  block.gravity_along = scenario.gravity_along_plane();
+  block.static_limit = scenario.interface.friction.static_coefficient * kStandardGravity * std::cos(theta);
+  block.kinetic_limit = scenario.interface.friction.kinetic_coefficient * kStandardGravity * std::cos(theta);
+  block.downslope_only = scenario.interface.sliding == SlidingDirection::kDownslopeOnly;
+  const RigidBlockSummary summary = SlideRigidBlock(acceleration, dt, block);
+  row->permanent_sliding = summary.permanent;
+  row->max_sliding = summary.max_abs;
+  row->status = "ok";
+  row->message = summary.came_to_rest ? "newmark kernel" : "newmark kernel; still sliding at the end (gravity beats friction)";
+}
+
+void RunModalKernel(const std::vector<double>& acceleration, double dt, const ModalSlidingParameters& parameters,
+                    ResultRow* row) {
+  const ModalSlidingSummary summary = SlideModalBody(acceleration, dt, parameters);
+  const std::string name = parameters.formulation == ModalFormulation::kCoupled ? "coupled kernel" : "decoupled kernel";
+  row->permanent_sliding = summary.permanent;
+  row->max_sliding = summary.max_abs;
+  row->status = "ok";
+  row->message = summary.ended_sticking ? name : name + "; still sliding at the end of the tail";
+}
+
+// kmax of a modal body: its fixed-base mode's peak |a_eq| (core/modal_sliding_kernel.h), once per
+// record and mode; a_eq is linear in the record, so the row's scale multiplies it.
+void SetModalKmax(const BatchCase& batch_case, const LoadedRecord& record, double factor,
+                  const ModalSlidingParameters& mode, BatchContext* context, ResultRow* row) {
+  const std::string key = batch_case.record.cache_key() + "|" + Exact(mode.omega) + "|" + Exact(mode.damping_ratio) +
+                          "|" + Exact(mode.gravity_along) + "|" + Exact(mode.tail);
+  const auto& entry = context->modal_kmax.Get(key, [&] {
+    return PeakModalEquivalentAcceleration(record.acceleration, record.dt, mode);
+  });
+  if (!entry.value) throw InputError(entry.error);
+  const double kmax = *entry.value * std::abs(factor);
+  if (kmax > 0.0) row->ky_kmax = row->ky_g * kStandardGravity / kmax;
+}
+
 }  // namespace
 
 const char* BuiltInBaseScenario() {
@@ -113,20 +159,15 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
     row.d5_95 = record.intensity.d5_95;
 
     const bool use_kernel = batch_case.engine == "newmark" && !context->series && KernelCanRun(*loaded);
+    const std::optional<ModalSlidingParameters> modal =
+        context->series ? std::nullopt : ModalKernelParameters(*loaded, batch_case.engine);
     if (use_kernel) {
-      std::vector<double> acceleration(record.acceleration.size());
-      for (std::size_t i = 0; i < acceleration.size(); ++i) acceleration[i] = record.acceleration[i] * factor;
-      const double theta = loaded->incline_rad();
-      RigidBlockParameters block;
-      block.gravity_along = loaded->gravity_along_plane();
-      block.static_limit = loaded->interface.friction.static_coefficient * kStandardGravity * std::cos(theta);
-      block.kinetic_limit = loaded->interface.friction.kinetic_coefficient * kStandardGravity * std::cos(theta);
-      block.downslope_only = loaded->interface.sliding == SlidingDirection::kDownslopeOnly;
-      const RigidBlockSummary summary = SlideRigidBlock(acceleration, record.dt, block);
-      row.permanent_sliding = summary.permanent;
-      row.max_sliding = summary.max_abs;
-      row.status = "ok";
-      row.message = summary.came_to_rest ? "newmark kernel" : "newmark kernel; still sliding at the end (gravity beats friction)";
+      RunNewmarkKernel(*loaded, Scaled(record, factor), record.dt, &row);
+    } else if (modal) {
+      ModalSlidingParameters parameters = *modal;
+      parameters.tail = batch_case.tail;
+      SetModalKmax(batch_case, record, factor, parameters, context, &row);
+      RunModalKernel(Scaled(record, factor), record.dt, parameters, &row);
     } else {
       Scenario scenario = *loaded;
       scenario.name = batch_case.id + (batch_case.polarity == Polarity::kInverse ? "-inverse" : "");
@@ -146,7 +187,7 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       excitation.duration = static_cast<double>(record.acceleration.size() - 1) * record.dt;
       excitation.tail = batch_case.tail;
       // ky/kmax for the flexible formulations, from the fixed-base response.
-      if (scenario.body.kind == BodyKind::kLumped && (batch_case.engine == "decoupled" || batch_case.engine == "coupled")) {
+      if (scenario.body.kind != BodyKind::kRigid && (batch_case.engine == "decoupled" || batch_case.engine == "coupled")) {
         const double kmax = PeakEquivalentAcceleration(scenario);
         if (kmax > 0.0) row.ky_kmax = row.ky_g * kStandardGravity / kmax;
       }

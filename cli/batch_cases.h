@@ -1,7 +1,8 @@
 #pragma once
 // One batch case, from its manifest row to its results row: the record (read once per distinct
 // path, format, dt and units, or generated), the scenario (the base with the row's overrides,
-// loaded once per distinct set), then the newmark kernel or the row's engine.
+// loaded once per distinct set), then the newmark kernel, the one-mode kernels (decoupled and
+// coupled on a modal body) or the row's engine.
 
 #include <memory>
 #include <mutex>
@@ -67,6 +68,7 @@ struct BatchContext {
   bool series = false;
   OnceCache<LoadedRecord> records;
   OnceCache<Scenario> scenarios;
+  OnceCache<double> modal_kmax;  // m/s^2 of the record as read, per record and mode (scales with |scale|)
 };
 
 // What running one case gave: a results row, or a bad-row message (bad input met while running:

@@ -127,6 +127,41 @@ TEST_F(Batch, TheKernelAgreesWithTheNewmarkEngineThroughTheBatch) {
   EXPECT_TRUE(fs::exists(dir_ / "engine" / "series" / "cape-inverse.newmark.csv"));
 }
 
+TEST_F(Batch, TheModalKernelsAgreeWithTheirEnginesThroughTheBatch) {
+  // A slope's modal body: without --series decoupled and coupled run the one-mode kernels, with
+  // it their engines; both polarities, downslope-only.
+  const std::string manifest = "id,record,dt,ky_g,engine,polarity\n"
+                               "cape-d," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1,decoupled,both\n"
+                               "cape-c," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1,coupled,both\n";
+  const std::string path = Write("manifest.csv", manifest);
+  const std::string base = Write("slope.yaml",
+                                 "name: slope\nbody: {kind: modal, height: 20, shear_wave_velocity: 300, damping: {ratio: 0.05}}\n"
+                                 "interface: {condition: free, sliding: downslope-only, friction: {static: 0.2}}\n"
+                                 "excitation: {kind: pulse, amplitude: 0, length: 1}\nsimulation: {output_dt: 0.02}\n");
+  ASSERT_EQ(RunSlidelab("batch " + path + " --scenario " + base + " --out " + (dir_ / "kernel").string()).exit_code, 0);
+  const auto engine_run = RunSlidelab("batch " + path + " --scenario " + base + " --series --out " + (dir_ / "engine").string());
+  ASSERT_EQ(engine_run.exit_code, 0) << engine_run.output;
+  std::map<std::string, const Row*> kernel_rows;
+  const auto kernel = ReadResults(dir_ / "kernel" / "results.csv");
+  const auto engine = ReadResults(dir_ / "engine" / "results.csv");
+  ASSERT_EQ(kernel.size(), 4u);
+  ASSERT_EQ(engine.size(), 4u);
+  for (const Row& row : kernel) {
+    kernel_rows[row["id"] + row["polarity"]] = &row;
+    EXPECT_EQ(row["message"], row["engine"] + " kernel");
+    ASSERT_GT(row.number("permanent_sliding_m"), 1e-3) << "a case that slides downslope";
+  }
+  for (const Row& row : engine) {
+    const Row& fast = *kernel_rows.at(row["id"] + row["polarity"]);
+    // Two exact solutions (tests/cli/batch_modal_test.cc: within 1e-11 m), printed to 9 significant digits.
+    EXPECT_NEAR(row.number("permanent_sliding_m"), fast.number("permanent_sliding_m"), 1e-8) << row["id"];
+    EXPECT_NEAR(row.number("max_sliding_m"), fast.number("max_sliding_m"), 1e-8) << row["id"];  // downslope-only: s never falls back
+    // kmax from the kernel's fixed-base mode and from the engines' equivalent motion: rounding, then 9 digits.
+    EXPECT_NEAR(row.number("ky_kmax"), fast.number("ky_kmax"), 1e-8 * row.number("ky_kmax")) << row["id"];
+    EXPECT_GT(row.number("ky_kmax"), 0.0);
+  }
+}
+
 TEST_F(Batch, PolarityBothGivesMirrorSlidingOnAHorizontalPlane) {
   const std::string path = Write("manifest.csv", "id,record,dt,ky_g,polarity\nrrs," + Record("Northridge1994_RRS-228") + ",0.01,0.2,both\n");
   ASSERT_EQ(RunSlidelab("batch " + path + " --out " + (dir_ / "out").string()).exit_code, 0);
