@@ -78,34 +78,48 @@ int RunBatch(const BatchOptions& options) {
 
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(todo.size(), 1)));
-  std::atomic<std::size_t> next{0};
+  // Threads take runs of consecutive cases of one record (at most kChunk), so that two threads do
+  // not wait on the same record's reading while the other records lie idle.
+  constexpr std::size_t kChunk = 16;
+  std::vector<std::size_t> chunk_begin;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    if (chunk_begin.empty() || i - chunk_begin.back() >= kChunk ||
+        todo[i]->record.cache_key() != todo[i - 1]->record.cache_key()) {
+      chunk_begin.push_back(i);
+    }
+  }
+  chunk_begin.push_back(todo.size());
+  std::atomic<std::size_t> next_chunk{0};
   std::atomic<std::size_t> ok{0}, skipped{0}, failed{0}, runtime_bad{0};
   std::mutex error_mutex;
   {
     ProgressBar progress(todo.size(), options.progress && ::isatty(STDERR_FILENO));
-    auto work = [&] {
-      for (std::size_t i = next++; i < todo.size(); i = next++) {
-        const CaseOutcome outcome = RunCase(*todo[i], &context);
-        if (outcome.row) {
-          try {
-            results.Append(*outcome.row);
-          } catch (const std::exception& error) {
-            // The row is lost (disk full, file gone); the batch goes on and says so.
-            std::lock_guard<std::mutex> lock(error_mutex);
-            std::cerr << "\nslidelab: " << error.what() << "\n";
-            ++failed;
-            progress.Advance();
-            continue;
-          }
-          if (outcome.row->status == "ok") ++ok;
-          else if (outcome.row->status == "skipped") ++skipped;
-          else ++failed;
-        } else {
-          ++runtime_bad;
+    auto run_case = [&](const BatchCase& batch_case) {
+      const CaseOutcome outcome = RunCase(batch_case, &context);
+      if (outcome.row) {
+        try {
+          results.Append(*outcome.row);
+        } catch (const std::exception& error) {
+          // The row is lost (disk full, file gone); the batch goes on and says so.
           std::lock_guard<std::mutex> lock(error_mutex);
-          std::cerr << "\nslidelab: bad row skipped: " << outcome.bad_row << "\n";
+          std::cerr << "\nslidelab: " << error.what() << "\n";
+          ++failed;
+          progress.Advance();
+          return;
         }
-        progress.Advance();
+        if (outcome.row->status == "ok") ++ok;
+        else if (outcome.row->status == "skipped") ++skipped;
+        else ++failed;
+      } else {
+        ++runtime_bad;
+        std::lock_guard<std::mutex> lock(error_mutex);
+        std::cerr << "\nslidelab: bad row skipped: " << outcome.bad_row << "\n";
+      }
+      progress.Advance();
+    };
+    auto work = [&] {
+      for (std::size_t chunk = next_chunk++; chunk + 1 < chunk_begin.size(); chunk = next_chunk++) {
+        for (std::size_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) run_case(*todo[i]);
       }
     };
     std::vector<std::thread> pool;
