@@ -1,17 +1,19 @@
-// The batch's speed (docs/batch.md): record parsing in MB/s, the newmark kernel over 18 million
-// samples, and slidelab batch end to end on generated records (reading included).
+// The batch's speed (docs/batch.md): record parsing in MB/s, the newmark and one-mode kernels over
+// 18 million samples, and slidelab batch end to end on generated records (reading included).
 //   build/bench/batch_bench --benchmark_filter=Parse
-//   build/bench/batch_bench --benchmark_filter=Kernel
+//   build/bench/batch_bench --benchmark_filter=Kernel   (newmark and the one-mode kernels)
 //   build/bench/batch_bench --benchmark_filter=Batch
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "cli/batch_runner.h"
+#include "core/modal_sliding_kernel.h"
 #include "core/record_reader.h"
 #include "core/rigid_block_kernel.h"
 #include "core/scenario.h"
@@ -126,6 +128,39 @@ void BM_NewmarkKernel18M(benchmark::State& state) {
   state.counters["episodes"] = summary.episodes;
 }
 BENCHMARK(BM_NewmarkKernel18M)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The one-mode kernels over the same 18 million samples, on the slope of the 3-engine suite below
+// (H 20 m, Vs 300 m/s, 5 %), downslope-only, ky = range(1) / 100 g; range(0) 0 decoupled, 1 coupled.
+void BM_ModalKernel18M(benchmark::State& state) {
+  static const std::vector<double> record = [] {
+    std::vector<double> all;
+    all.reserve(18'000'000);
+    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+      const std::vector<double> one = Motion(seed, 9000, 0.01);
+      all.insert(all.end(), one.begin(), one.end());
+    }
+    return all;
+  }();
+  ModalSlidingParameters slope;
+  slope.formulation = state.range(0) == 0 ? ModalFormulation::kDecoupled : ModalFormulation::kCoupled;
+  slope.omega = 2.0 * std::numbers::pi / (4.0 * 20.0 / 300.0);
+  slope.damping_ratio = 0.05;
+  slope.participation = 4.0 / std::numbers::pi;
+  slope.total_participation = 2.0 / std::numbers::pi;
+  slope.static_limit = slope.kinetic_limit = static_cast<double>(state.range(1)) / 100.0 * kStandardGravity;
+  slope.downslope_only = true;
+  slope.tail = 2.0;
+  ModalSlidingSummary summary;
+  for (auto _ : state) {
+    summary = SlideModalBody(record, 0.01, slope);
+    benchmark::DoNotOptimize(summary);
+  }
+  state.counters["samples"] = static_cast<double>(record.size());
+  state.counters["episodes"] = summary.episodes;
+}
+BENCHMARK(BM_ModalKernel18M)
+    ->Args({0, 5})->Args({0, 10})->Args({0, 20})->Args({1, 5})->Args({1, 10})->Args({1, 20})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // `records` generated column files of 9,000 samples (dt 0.01 s, in g), written once.
 std::string WriteSuite(int records, const std::vector<std::string>& engines) {
