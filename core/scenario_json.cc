@@ -90,7 +90,10 @@ Json ScenarioToJson(const Scenario& scenario) {
       break;
     case ExcitationKind::kRecord: {
       const char* formats[] = {"column", "at2", "csv", "knet", "cosmos"};
-      e = {{"kind", "record"}, {"file", std::filesystem::absolute(ex.record.path).lexically_normal().string()},
+      // A generated record (a batch's stochastic:...) has no path: its spec is its name.
+      const std::string file = ex.record.path.empty() ? ex.record.file
+                                                      : std::filesystem::absolute(ex.record.path).lexically_normal().string();
+      e = {{"kind", "record"}, {"file", file},
            {"format", formats[static_cast<int>(ex.record.format)]},
            {"units", ex.record.units == RecordUnits::kG ? "g" : ex.record.units == RecordUnits::kGal ? "gal" : "m/s2"}};
       if (ex.record.format == RecordFormat::kColumn) e["dt"] = ex.record.sample_dt;

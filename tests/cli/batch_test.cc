@@ -240,6 +240,20 @@ TEST_F(Batch, ShardsPartitionTheRows) {
   EXPECT_EQ(RunSlidelab("batch " + path + " --shard 3/3 --out " + (dir_ / "x").string()).exit_code, kExitBadInput);
 }
 
+TEST_F(Batch, AStochasticRecordsSeriesIsWritten) {
+  // A generated record has no file: its series' scenario names it by its spec (it used to stop the
+  // case with "cannot make absolute path").
+  const std::string path = Write("manifest.csv", "id,record,ky_g\ns,\"stochastic:seed=3,duration=5\",0.1\n");
+  const auto run = RunSlidelab("batch " + path + " --series --out " + (dir_ / "out").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["status"], "ok") << rows[0]["message"];
+  std::ifstream json(dir_ / "out" / "series" / "s.newmark.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("stochastic:seed=3,duration=5"), std::string::npos) << text.substr(0, 400);
+}
+
 TEST_F(Batch, AnUnusableManifestHeaderIsBadInput) {
   const std::string path = Write("manifest.csv", "id,recrod\n");
   const auto run = RunSlidelab("batch " + path + " --out " + (dir_ / "out").string());
