@@ -70,8 +70,11 @@ bool KernelCanRun(const Scenario& scenario) {
          scenario.interface.friction.law == FrictionLaw::kCoulomb;
 }
 
-std::vector<double> Scaled(const LoadedRecord& record, double factor) {
-  std::vector<double> acceleration(record.acceleration.size());
+// The record times the row's factor, in a buffer each thread reuses (a fresh one a case cost
+// page faults comparable with a kernel run).
+const std::vector<double>& Scaled(const LoadedRecord& record, double factor) {
+  thread_local std::vector<double> acceleration;
+  acceleration.resize(record.acceleration.size());
   for (std::size_t i = 0; i < acceleration.size(); ++i) acceleration[i] = record.acceleration[i] * factor;
   return acceleration;
 }

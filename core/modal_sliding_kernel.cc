@@ -35,19 +35,21 @@ class ModalSlider {
     stick_sag_squared_ = sag * sag;
     const std::size_t n = a.size();
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      Segment(static_cast<double>(i) * dt, a[i], (a[i + 1] - a[i]) / dt, dt, dt);
+      const double slope = (a[i + 1] - a[i]) / dt;
+      // Most samples: sticking or sliding throughout, cleared by a bound in a few flops.
+      if (direction_ == 0 ? StickHolds(a[i], slope, dt) : !fresh_ && SlipContinues(a[i], slope, dt)) continue;
+      Events(static_cast<double>(i) * dt, a[i], slope, dt);
     }
-    if (p_.tail > 0.0) Segment(static_cast<double>(n - 1) * dt, 0.0, 0.0, p_.tail, dt);
+    if (p_.tail > 0.0) Events(static_cast<double>(n - 1) * dt, 0.0, 0.0, p_.tail);
     out_.permanent = s_;
     out_.ended_sticking = direction_ == 0;
     return out_;
   }
 
  private:
-  // The segment [start, start + h] on which a_g = a0 + slope tau.
-  void Segment(double start, double a0, double slope, double h, double dt) {
-    if (h == dt && direction_ == 0 && StickHolds(a0, slope, h)) return;
-    if (h == dt && direction_ != 0 && !fresh_ && SlipContinues(a0, slope, h)) return;
+  // The segment [start, start + h] on which a_g = a0 + slope tau, phase by phase, its switches
+  // searched for and located (kept out of line: the loop over samples stays small).
+  [[gnu::noinline]] void Events(double start, double a0, double slope, double h) {
     double x = 0.0;
     while (x < h) {
       x = direction_ == 0 ? Stick(start, a0, slope, x, h) : Slip(start, a0, slope, x, h);
