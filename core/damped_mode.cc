@@ -8,6 +8,7 @@ DampedMode::DampedMode(double omega_in, double ratio_in) : omega(omega_in), rati
   decay = ratio * omega;
   lambda = {-decay, omega * std::sqrt(1.0 - ratio * ratio)};
   inverse_omega_d = 1.0 / lambda.imag();
+  inverse_omega_squared = 1.0 / (omega * omega);
   lambda_squared = lambda * lambda;
 }
 
@@ -23,7 +24,7 @@ ModeStep DampedMode::Step(double h) const {
 }
 
 ModePiece::ModePiece(const DampedMode& mode, double q, double q_rate, double f0, double f1) {
-  const double inverse_w2 = 1.0 / (mode.omega * mode.omega);
+  const double inverse_w2 = mode.inverse_omega_squared;
   beta = f1 * inverse_w2;
   alpha = (f0 - 2.0 * mode.decay * beta) * inverse_w2;
   // e = q - alpha - beta tau = Re(c e^{lambda tau}): e(0) = Re c, e'(0) = Re(c lambda).

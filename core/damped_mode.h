@@ -26,6 +26,7 @@ struct DampedMode {
   double ratio = 0.0;   // fraction of critical
   double decay = 0.0;   // 1/s, zeta w
   double inverse_omega_d = 0.0;  // s, 1 / (w sqrt(1 - zeta^2))
+  double inverse_omega_squared = 0.0;  // s^2
   std::complex<double> lambda, lambda_squared;
   std::complex<double> Exp(double tau) const { return std::exp(lambda * tau); }
   // Re(c w) of the transient amplitude c as a row of the transient's state.

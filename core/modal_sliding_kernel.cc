@@ -64,7 +64,8 @@ class ModalSlider {
     const double r = p_.total_participation;
     const double f0 = -p_.participation * (a0 - p_.gravity_along), f1 = -p_.participation * slope;
     const double w2 = stick_.omega * stick_.omega;
-    const double beta = f1 / w2, alpha = (f0 - 2.0 * stick_.decay * beta) / w2;
+    const double beta = f1 * stick_.inverse_omega_squared;
+    const double alpha = (f0 - 2.0 * stick_.decay * beta) * stick_.inverse_omega_squared;
     const double e = q_ - alpha, e_rate = q_rate_ - beta;
     const double need_begin = (a0 - p_.gravity_along) + r * (f0 - 2.0 * stick_.decay * q_rate_ - w2 * q_);
     const double need_end = (a0 + slope * h - p_.gravity_along) + r * stick_step_.acc(e, e_rate);
@@ -90,7 +91,8 @@ class ModalSlider {
     const double f0 = coupled_ ? d * p_.participation * p_.kinetic_limit / kappa_ : -p_.participation * (a0 - p_.gravity_along);
     const double f1 = coupled_ ? 0.0 : -p_.participation * slope;
     const double w2 = mode.omega * mode.omega;
-    const double beta = f1 / w2, alpha = (f0 - 2.0 * mode.decay * beta) / w2;
+    const double beta = f1 * mode.inverse_omega_squared;
+    const double alpha = (f0 - 2.0 * mode.decay * beta) * mode.inverse_omega_squared;
     const double e = q_ - alpha, e_rate = q_rate_ - beta;
     const double drive = p_.gravity_along - d * p_.kinetic_limit - a0;
     const double rate_end = beta + step.rate(e, e_rate);
@@ -287,7 +289,8 @@ double PeakModalEquivalentAcceleration(std::span<const double> a, double dt, con
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double slope = (a[i + 1] - a[i]) / dt;
     const double f0 = -p.participation * (a[i] - p.gravity_along), f1 = -p.participation * slope;
-    const double beta = f1 / w2, alpha = (f0 - 2.0 * mode.decay * beta) / w2;
+    const double beta = f1 * mode.inverse_omega_squared;
+    const double alpha = (f0 - 2.0 * mode.decay * beta) * mode.inverse_omega_squared;
     const double e = q - alpha, e_rate = q_rate - beta;
     for (int j = 0; j < 4; ++j) peak = std::max(peak, std::abs(a[i] + slope * (j * step) + r * acc[j](e, e_rate)));
     q = alpha + beta * dt + sample.disp(e, e_rate);

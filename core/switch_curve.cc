@@ -21,10 +21,18 @@ double SwitchCurve::Rate(double tau) const {
   return p1 + 2.0 * p2 * tau + (k * lambda * std::exp(lambda * tau)).real();
 }
 
-void SwitchCurve::Evaluate(double tau, double* value, double* rate) const {
+void SwitchCurve::Evaluate(double tau, double* value, double* rate, double* curvature) const {
+  if (tau == 0.0) {
+    *value = p0;
+    *rate = p1 + (k * lambda).real();
+    if (curvature) *curvature = 2.0 * p2 + (k * lambda * lambda).real();
+    return;
+  }
   const std::complex<double> change = ExpMinusOne(lambda * tau);
+  const std::complex<double> slope = k * lambda * (change + 1.0);
   *value = p0 + tau * (p1 + tau * p2) + (k * change).real();
-  *rate = p1 + 2.0 * p2 * tau + (k * lambda * (change + 1.0)).real();
+  *rate = p1 + 2.0 * p2 * tau + slope.real();
+  if (curvature) *curvature = 2.0 * p2 + (slope * lambda).real();
 }
 
 namespace {
@@ -81,20 +89,22 @@ class Search {
     return std::min(curve_.p1 + 2.0 * curve_.p2 * a, curve_.p1 + 2.0 * curve_.p2 * b);
   }
 
-  // Safeguarded Newton in a bracket with phi(lo) before zero and phi(hi) past it, from the chord's
-  // root (the bracket is short against the curve's bend, so it starts close).
+  // Safeguarded Halley in a bracket with phi(lo) before zero and phi(hi) past it, from the chord's
+  // root (the bracket is short against the curve's bend, so it starts close and one or two steps
+  // reach the tolerance).
   double Locate(double lo, double hi, double value_lo, double value_hi) const {
     double t = value_hi != value_lo ? lo - value_lo * (hi - lo) / (value_hi - value_lo) : 0.5 * (lo + hi);
     if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
     for (int iteration = 0; iteration < 200 && hi - lo > tolerance_; ++iteration) {
-      double value = 0.0, rate = 0.0;
-      curve_.Evaluate(t, &value, &rate);
+      double value = 0.0, rate = 0.0, curvature = 0.0;
+      curve_.Evaluate(t, &value, &rate, &curvature);
       if (After(value)) hi = t;
       else lo = t;
       if (hi - lo <= tolerance_) break;
-      double next = rate != 0.0 ? t - value / rate : 0.5 * (lo + hi);
+      const double denominator = 2.0 * rate * rate - value * curvature;
+      double next = denominator != 0.0 ? t - 2.0 * value * rate / denominator : 0.5 * (lo + hi);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      // Newton that barely moves: step just across, so the bracket shrinks.
+      // A step that barely moves: step just across, so the bracket shrinks.
       if (std::abs(next - t) < 0.25 * tolerance_) next = After(value) ? t - 0.5 * tolerance_ : t + 0.5 * tolerance_;
       t = std::clamp(next, lo, hi);
     }

@@ -18,8 +18,8 @@ struct SwitchCurve {
 
   double Value(double tau) const;
   double Rate(double tau) const;
-  // Both, from one exponential.
-  void Evaluate(double tau, double* value, double* rate) const;
+  // Value, rate and the rate's rate, from one exponential.
+  void Evaluate(double tau, double* value, double* rate, double* curvature = nullptr) const;
 };
 
 // e^{w} - 1 without cancellation for small |w|.
