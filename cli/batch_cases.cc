@@ -103,15 +103,13 @@ void RunModalKernel(const std::vector<double>& acceleration, double dt, const Mo
   row->message = summary.ended_sticking ? name : name + "; still sliding at the end of the tail";
 }
 
-// kmax of a modal body: its fixed-base mode's peak |a_eq| (core/modal_sliding_kernel.h), once per
-// record and mode; a_eq is linear in the record, so the row's scale multiplies it.
-void SetModalKmax(const BatchCase& batch_case, const LoadedRecord& record, double factor,
-                  const ModalSlidingParameters& mode, BatchContext* context, ResultRow* row) {
-  const std::string key = batch_case.record.cache_key() + "|" + Exact(mode.omega) + "|" + Exact(mode.damping_ratio) +
-                          "|" + Exact(mode.gravity_along) + "|" + Exact(mode.tail);
-  const auto& entry = context->modal_kmax.Get(key, [&] {
-    return PeakModalEquivalentAcceleration(record.acceleration, record.dt, mode);
-  });
+// ky/kmax of a flexible body, kmax computed once per record, body (the row's overrides) and tail
+// by `unit_kmax`: a_eq is linear in the record (gravity only shifts the body statically), so the
+// cache holds kmax per unit |scale| and the row's factor multiplies it.
+template <typename UnitKmax>
+void SetKmax(const BatchCase& batch_case, double factor, BatchContext* context, ResultRow* row, UnitKmax unit_kmax) {
+  const std::string key = batch_case.record.cache_key() + "|" + OverridesKey(batch_case.overrides) + "|" + Exact(batch_case.tail);
+  const auto& entry = context->unit_kmax.Get(key, unit_kmax);
   if (!entry.value) throw InputError(entry.error);
   const double kmax = *entry.value * std::abs(factor);
   if (kmax > 0.0) row->ky_kmax = row->ky_g * kStandardGravity / kmax;
@@ -169,7 +167,8 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
     } else if (modal) {
       ModalSlidingParameters parameters = *modal;
       parameters.tail = batch_case.tail;
-      SetModalKmax(batch_case, record, factor, parameters, context, &row);
+      SetKmax(batch_case, factor, context, &row,
+              [&] { return PeakModalEquivalentAcceleration(record.acceleration, record.dt, parameters); });
       RunModalKernel(Scaled(record, factor), record.dt, parameters, &row);
     } else {
       Scenario scenario = *loaded;
@@ -191,8 +190,7 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       excitation.tail = batch_case.tail;
       // ky/kmax for the flexible formulations, from the fixed-base response.
       if (scenario.body.kind != BodyKind::kRigid && (batch_case.engine == "decoupled" || batch_case.engine == "coupled")) {
-        const double kmax = PeakEquivalentAcceleration(scenario);
-        if (kmax > 0.0) row.ky_kmax = row.ky_g * kStandardGravity / kmax;
+        SetKmax(batch_case, factor, context, &row, [&] { return PeakEquivalentAcceleration(scenario) / std::abs(factor); });
       }
       try {
         const Engine& engine = EngineRegistry::Global().Get(batch_case.engine);

@@ -68,7 +68,7 @@ struct BatchContext {
   bool series = false;
   OnceCache<LoadedRecord> records;
   OnceCache<Scenario> scenarios;
-  OnceCache<double> modal_kmax;  // m/s^2 of the record as read, per record and mode (scales with |scale|)
+  OnceCache<double> unit_kmax;  // m/s^2 per unit |scale|, per record, body and tail
 };
 
 // What running one case gave: a results row, or a bad-row message (bad input met while running:
