@@ -8,6 +8,7 @@
 #include "cli/batch_kmax.h"
 #include "cli/batch_modal.h"
 #include "core/error.h"
+#include "core/modal_kmax.h"
 #include "core/modal_sliding_kernel.h"
 #include "core/record_reader.h"
 #include "core/result_writer.h"

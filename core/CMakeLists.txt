@@ -13,6 +13,7 @@ add_library(slidelab_core
   linear_response.cc
   cosmos_record.cc
   damped_mode.cc
+  modal_kmax.cc
   modal_sliding_kernel.cc
   switch_curve.cc
   intensity_measures.cc

@@ -55,10 +55,4 @@ double SlipModeFactor(const ModalSlidingParameters& parameters);
 ModalSlidingSummary SlideModalBody(std::span<const double> acceleration, double dt,
                                    const ModalSlidingParameters& parameters, ModalSlidingTrace* trace = nullptr);
 
-// kmax: max |a_eq| of the fixed-base mode, a_eq = a_g + (L/M_t) q'', sampled at t = k dt / 4 over the
-// record and the tail (the grid of cli/batch_kmax.h's PeakEquivalentAcceleration), m/s^2. Linear in
-// the record (gravity only shifts q statically), so it scales with |scale|.
-double PeakModalEquivalentAcceleration(std::span<const double> acceleration, double dt,
-                                       const ModalSlidingParameters& parameters);
-
 }  // namespace slidelab
