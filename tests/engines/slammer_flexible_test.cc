@@ -51,7 +51,9 @@ TEST(SlammerFlexible, StiffDecoupledTendsToSlammersRigidBlock) {
     // average acceleration stays stable there.
     const Scenario stiff = Slope(record, 10.0, 20000.0, 0.05, "slammer");
     const double rigid = Sliding("newmark", stiff);
-    if (std::string(record.file) == kPetrolia.file) EXPECT_NEAR(rigid, 0.354037, 5e-7);  // SLAMMER's 35.4037 cm
+    if (std::string(record.file) == kPetrolia.file) {
+      EXPECT_NEAR(rigid, 0.354037, 5e-7);  // SLAMMER's 35.4037 cm
+    }
     const double decoupled = Sliding("decoupled", stiff);
     // Two SLAMMER integrators of the same rigid block: the decoupled one starts sliding a step after
     // the threshold and drops the stopping step, the rigid one does neither; first order in dt,
@@ -80,7 +82,9 @@ TEST(SlammerFlexible, DiffersFromTheExactSchemesByAFewPercent) {
       const double exact = Sliding(engine, Slope(record, 20.0, 200.0, 0.1, "exact", 5.0));
       ASSERT_GT(exact, 0.1) << record.file;
       EXPECT_NEAR(slammer, exact, 0.05 * exact) << record.file << " " << engine;
-      if (std::string(record.file) == kPetrolia.file) EXPECT_GT(std::abs(slammer - exact), 1e-3) << engine << ": not the exact scheme";
+      if (std::string(record.file) == kPetrolia.file) {
+        EXPECT_GT(std::abs(slammer - exact), 1e-3) << engine << ": not the exact scheme";
+      }
     }
   }
 }
