@@ -143,14 +143,19 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
     if (!record_entry.value) throw InputError(record_entry.error);
     const LoadedRecord& record = *record_entry.value;
 
-    // The row's overrides, then its yield as friction on the incline they give.
+    // The row's overrides, then its yield: in the base's own terms when it gives
+    // interface.yield_acceleration_g, else as friction on the incline the overrides give.
     std::vector<Override> overrides = batch_case.overrides;
     const Scenario* loaded = &LoadScenarioOnce(overrides, context);
     if (batch_case.ky_g) {
-      const double theta = loaded->incline_rad();
-      const double mu = (*batch_case.ky_g + std::sin(theta)) / std::cos(theta);
-      overrides.push_back({"interface.friction.static", Exact(mu)});
-      overrides.push_back({"interface.friction.kinetic", Exact(mu)});
+      if (loaded->interface.yield_given) {
+        overrides.push_back({"interface.yield_acceleration_g", Exact(*batch_case.ky_g)});
+      } else {
+        const double theta = loaded->incline_rad();
+        const double mu = (*batch_case.ky_g + std::sin(theta)) / std::cos(theta);
+        overrides.push_back({"interface.friction.static", Exact(mu)});
+        overrides.push_back({"interface.friction.kinetic", Exact(mu)});
+      }
       loaded = &LoadScenarioOnce(overrides, context);
     }
     const double factor = batch_case.scale * (batch_case.polarity == Polarity::kInverse ? -1.0 : 1.0);

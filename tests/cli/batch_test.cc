@@ -1,6 +1,8 @@
 // slidelab batch as a user meets it: the shared records through every native engine, resume,
 // bad rows, shards, polarity and stochastic records (docs/batch.md).
 #include <gtest/gtest.h>
+#include <cmath>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -44,7 +46,8 @@ std::vector<Row> ReadResults(const fs::path& file) {
 class Batch : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("slidelab_batch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() / ("slidelab_batch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -96,6 +99,35 @@ TEST_F(Batch, SharedRecordsThroughEveryNativeEngine) {
       }
     }
   }
+}
+
+TEST_F(Batch, TheRowsYieldReplacesABaseGivenByItsYieldAcceleration) {
+  // A slope base written with interface.yield_acceleration_g (0.3 g) and rows at ky 0.1 g must slide
+  // as the same base written with friction for 0.1 g: mu = (0.1 + sin 10 deg) / cos 10 deg.
+  const std::string body = "body: {kind: modal, height: 20, shear_wave_velocity: 300, damping: {ratio: 0.05}}\n"
+                           "excitation: {kind: pulse, amplitude: 0.0, length: 1.0}\nsimulation: {output_dt: 0.02}\n";
+  const double mu = (0.1 + std::sin(10.0 * M_PI / 180.0)) / std::cos(10.0 * M_PI / 180.0);
+  const std::string by_yield = Write("by_yield.yaml", "name: y\n" + body +
+      "interface: {condition: free, incline_deg: 10, sliding: downslope-only, yield_acceleration_g: 0.3}\n");
+  const std::string by_friction = Write("by_friction.yaml", "name: f\n" + body +
+      "interface: {condition: free, incline_deg: 10, sliding: downslope-only, friction: {static: " +
+      std::to_string(mu) + "}}\n");
+  const std::string manifest = Write("manifest.csv", "id,record,dt,ky_g,polarity,engine\n"
+      "pet," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1,inverse,coupled\n");
+  std::map<std::string, double> permanent;
+  for (const auto& [name, base] : {std::pair{"yield", by_yield}, std::pair{"friction", by_friction}}) {
+    const fs::path out = dir_ / name;
+    const auto run = RunSlidelab("batch " + manifest + " --scenario " + base + " --out " + out.string() + " --no-progress");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::vector<Row> rows = ReadResults(out / "results.csv");
+    ASSERT_EQ(rows.size(), 1u);
+    ASSERT_EQ(rows[0]["status"], "ok") << rows[0]["message"];
+    EXPECT_NEAR(rows[0].number("ky_g"), 0.1, 1e-12);
+    permanent[name] = rows[0].number("permanent_sliding_m");
+  }
+  ASSERT_GT(permanent["yield"], 0.01);  // m: ky 0.1 g slides; 0.3 g would not slide this much
+  // The friction base's mu is printed to 6 digits (std::to_string): 1e-6 relative in the yield.
+  EXPECT_NEAR(permanent["yield"], permanent["friction"], 1e-4 * permanent["yield"]);
 }
 
 TEST_F(Batch, TheKernelAgreesWithTheNewmarkEngineThroughTheBatch) {
