@@ -1,5 +1,7 @@
 // decoupled: the fixed-base response gives the total inertia force; its equivalent acceleration drives
 // a rigid block of the total mass (gravity applied once, there). DESIGN.md: formulations.
+#include <algorithm>
+
 #include "engines/native/equivalent_motion.h"
 #include "engines/native/native_engines.h"
 #include "engines/native/native_problem.h"
@@ -37,7 +39,11 @@ class DecoupledEngine : public Engine {
     block_result.columns.assign(block_result.channels.size(), {});
     SolverStats block_stats;
     if (fixed.body.size() > 0) {
-      const EquivalentMotion equivalent(fixed.body, table, fixed.gravity_along, body_stats.internal_step);
+      // The fixed-base propagation is exact over any span inside a table segment, so the states it
+      // keeps need not be as dense as the solver's step: one per output row bounds the memory (a
+      // stiff body's microsecond step kept 24 million states, 2.4 GB, over a 90 s record).
+      const double kept_state_spacing = std::max(body_stats.internal_step, settings.output_dt);
+      const EquivalentMotion equivalent(fixed.body, table, fixed.gravity_along, kept_state_spacing);
       block_stats = SolveSliding(block, equivalent, settings, &block_result);
       // The block's "table" channels are the equivalent motion: keep them for base_acc, then
       // report the real table.
