@@ -83,16 +83,23 @@ bool StaysPositive(double c0, double c1, double c2, double h, double sign) {
 // Slides from t_i through every whole interval in which the sliding velocity keeps its sign (the
 // common case while it slides: the same arithmetic as the general step, without its bookkeeping).
 // Returns the index of the first interval that needs the general step: a stop, or the last.
-std::size_t SlideThroughWholeIntervals(std::span<const double> a, std::size_t i, double dt, double inverse_dt,
+std::size_t SlideThroughWholeIntervals(std::span<const double> a, std::size_t i, double dt,
                                        double drive, int direction, double* s, double* sv, double* max_abs) {
   double position = *s, velocity = *sv, peak = *max_abs;
   const double dt_squared = dt * dt;
+  const double d = direction;
   for (; i + 1 < a.size() && velocity != 0.0; ++i) {
+    // Over the interval s'(y) = v + b0 y - (rise / 2 dt) y^2: StaysPositive's test, written for
+    // this quadratic so that its end value is the new velocity itself.
     const double rise = a[i + 1] - a[i];  // the table's acceleration change over the interval
     const double b0 = drive - a[i];       // s'' at t_i
-    if (!StaysPositive(velocity, b0, -0.5 * rise * inverse_dt, dt, direction)) break;
+    const double velocity_end = velocity + dt * (b0 - 0.5 * rise);
+    if (d * velocity_end <= 0.0) break;
+    // An interior minimum of d s' (d rise < 0, vertex inside) that reaches zero: a stop.
+    const bool vertex_inside = d * rise < 0.0 && d * b0 < 0.0 && d * b0 > d * rise;
+    if (vertex_inside && -2.0 * velocity * rise <= b0 * b0 * dt) break;
     position += dt * velocity + dt_squared * (0.5 * b0 - rise / 6.0);
-    velocity += dt * (b0 - 0.5 * rise);
+    velocity = velocity_end;
     peak = std::max(peak, std::abs(position));
   }
   *s = position;
@@ -120,7 +127,7 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
   auto track = [&](double value) { out.max_abs = std::max(out.max_abs, std::abs(value)); };
   for (std::size_t i = 0; i + 1 <= n; ++i) {
     if (direction != 0) {
-      i = SlideThroughWholeIntervals(a, i, dt, inverse_dt, gx - direction * p.kinetic_limit, direction, &s, &sv, &out.max_abs);
+      i = SlideThroughWholeIntervals(a, i, dt, gx - direction * p.kinetic_limit, direction, &s, &sv, &out.max_abs);
     }
     // The interval [t_i, t_i + dt] with a = a0 + slope x; past the last sample the table rests.
     const bool last = i + 1 == n;
