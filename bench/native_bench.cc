@@ -2,7 +2,9 @@
 // coupled engine at 1 ms output, and the rigid-block kernel over a 2,000-sample record.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/rigid_block_kernel.h"
 #include "core/scenario_loader.h"
@@ -31,10 +33,22 @@ void BM_Engine(benchmark::State& state, const char* engine, const char* file) {
   state.counters["rows"] = static_cast<double>(solver.Run(scenario).rows());
 }
 
-BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.yaml")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Engine, decoupled_free_study, "decoupled", "botero_romo_free.yaml")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Engine, newmark_free_study, "newmark", "botero_romo_free.yaml")->Unit(benchmark::kMillisecond);
+// On a shared, noisy machine the fastest repetition is the steadiest figure: with
+// --benchmark_repetitions=N the aggregates include it beside the mean and median.
+double Fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
+
+BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
+BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
+BENCHMARK_CAPTURE(BM_Engine, decoupled_free_study, "decoupled", "botero_romo_free.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
+BENCHMARK_CAPTURE(BM_Engine, newmark_free_study, "newmark", "botero_romo_free.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
 
 // Newmark's kernel over the first 2,000 samples of Loma Prieta LGP-000 (dt 0.005 s), ky = 0.1 g, two-way.
 void BM_RigidBlockKernel2000(benchmark::State& state) {
@@ -52,7 +66,7 @@ void BM_RigidBlockKernel2000(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(acc.size());
   state.counters["slides_mm"] = 1e3 * SlideRigidBlock(acc, 0.005, block).permanent;
 }
-BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", Fastest);
 
 }  // namespace
 }  // namespace slidelab
