@@ -92,6 +92,26 @@ void Result::Reserve(std::size_t rows) {
   for (auto& column : columns) column.reserve(rows);
 }
 
+RowAppender::RowAppender(Result* result)
+    : result_(result), width_(result->columns.size()), block_(kBlockRows * result->columns.size()) {}
+
+double* RowAppender::NextRow() {
+  if (buffered_ == kBlockRows) Flush();
+  return block_.data() + width_ * buffered_++;
+}
+
+void RowAppender::Flush() {
+  if (buffered_ == 0) return;
+  for (std::size_t c = 0; c < width_; ++c) {
+    std::vector<double>& column = result_->columns[c];
+    const std::size_t first = column.size();
+    column.resize(first + buffered_);
+    double* out = column.data() + first;
+    for (std::size_t k = 0; k < buffered_; ++k) out[k] = block_[k * width_ + c];
+  }
+  buffered_ = 0;
+}
+
 Result MakeResult(const std::string& engine, const Scenario& scenario) {
   Result result;
   result.engine = engine;

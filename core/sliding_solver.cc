@@ -115,11 +115,12 @@ class Solver {
   double energy_input_ = 0.0, energy_damping_ = 0.0, energy_friction_ = 0.0;
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0, initial_potential_position_ = 0.0;
   SolverStats stats_;
-  std::vector<double> row_;
+  RowAppender rows_;
 };
 
 Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverSettings& settings, Result* result)
-    : problem_(problem), table_(table), settings_(settings), result_(result), layout_(problem.body.size()) {
+    : problem_(problem), table_(table), settings_(settings), result_(result), layout_(problem.body.size()),
+      rows_(result) {
   n_ = problem.body.size();
   mt_ = problem.body.total_mass();
   gx_ = problem.gravity_along;
@@ -154,7 +155,6 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
       look->acc.setZero(n_);
     }
   }
-  row_.resize(layout_.count);
 }
 
 const Solver::TableSample& Solver::TableAt(double t, Side side) const {
@@ -481,7 +481,8 @@ void Solver::AppendRow() {
   const Look& look = look_;
   const TableSample& table = TableAt(s.t, s.side());
   const double base_acc = table.a + look.sliding_acc;
-  double* r = row_.data();
+  const bool first_row = rows_.rows() == 0;
+  double* r = rows_.NextRow();
   r[layout_.time] = s.t;
   r[layout_.table_acc] = table.a;
   r[layout_.table_vel] = table.v;
@@ -509,7 +510,7 @@ void Solver::AppendRow() {
   }
   // Work of gravity along the plane: g_x times the change of sum(m x) in the absolute frame.
   const double potential_position = mt_ * (table.u + s.s) + mass_u;
-  if (result_->rows() == 0) {
+  if (first_row) {
     initial_kinetic_ = kinetic;
     initial_strain_ = strain;
     initial_potential_position_ = potential_position;
@@ -523,7 +524,6 @@ void Solver::AppendRow() {
   WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
                                energy_friction_, gravity},
                      r);
-  result_->AppendRow(r);
 }
 
 SolverStats Solver::Run() {
@@ -581,6 +581,7 @@ SolverStats Solver::Run() {
     }
     AppendRow();
   }
+  rows_.Flush();
   return stats_;
 }
 
