@@ -41,6 +41,10 @@ class LinearResponse {
   void ToPhysical(const ComplexVector& y, Eigen::VectorXd* u, Eigen::VectorXd* v) const;
   // u'' at a physical state for forcing value f, into `acc`.
   void Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f, Eigen::VectorXd* acc) const;
+  // u, u' and u'' of a modal state for forcing value f, stacked into `motion` (3n values), in one
+  // pass over a precomputed real matrix: what ToPhysical and Acceleration give, to rounding, at
+  // about a third of their cost (the solver reads all three at every step for its rows).
+  void Readout(const ComplexVector& y, double f, double* motion) const;
 
   // A scalar q = w_u . u + w_v . u' of the state as a modal row: q = Project(row, y).
   Eigen::RowVectorXcd ModalRow(const Eigen::RowVectorXd& physical) const;
@@ -72,6 +76,9 @@ class LinearResponse {
   Eigen::VectorXd weight_;          // 2 for a complex pair, 1 for a real mode
   Eigen::MatrixXcd modes_;          // kept eigenvectors as columns (2n x kept)
   Eigen::MatrixXd modes_real_, modes_imag_;  // weight times their real and imaginary parts
+  // [u; u'; u''] = readout_ [Re y; Im y] + readout_forcing_ f (3n x 2 kept, column-major).
+  Eigen::MatrixXd readout_;
+  Eigen::VectorXd readout_forcing_;  // [0; 0; mass^-1 direction]
   Eigen::MatrixXcd modes_inverse_;  // the matching rows of the inverse (kept x 2n)
   Eigen::VectorXcd forcing_modal_;  // kept rows of modes^-1 [0; mass^-1 direction]
   Eigen::MatrixXd mass_inverse_;

@@ -47,7 +47,8 @@ class Solver {
   };
   // Everything at a state that the energy terms, events and rows need.
   struct Look {
-    Eigen::VectorXd u, v, acc;  // plates relative to the base: m, m/s, m/s^2
+    // The plates relative to the base, stacked: u (m), then u' (m/s), then u'' (m/s^2).
+    Eigen::VectorXd motion;
     double friction = 0.0;      // N
     double friction_rate = 0.0; // N/s (stick)
     double shear = 0.0;         // N
@@ -149,11 +150,7 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     stick_mass_v_ = stick_->ModalRow(mass_v);
     slip_mass_u_ = slip_->ModalRow(mass_u);
     slip_mass_v_ = slip_->ModalRow(mass_v);
-    for (Look* look : {&look_, &next_look_}) {
-      look->u.setZero(n_);
-      look->v.setZero(n_);
-      look->acc.setZero(n_);
-    }
+    for (Look* look : {&look_, &next_look_}) look->motion.setZero(3 * n_);
   }
 }
 
@@ -263,18 +260,21 @@ double Solver::SlidingAcceleration(const State& state) const {
 void Solver::Inspect(const State& state, Look* look) const {
   const TableSample& table = TableAt(state.t, state.side());
   if (n_ > 0) {
-    response().ToPhysical(state.y, &look->u, &look->v);
     const double f = phase_ == Phase::kStick ? table.a - gx_ : slip_force_;
-    response().Acceleration(look->u, look->v, f, &look->acc);
-    look->shear = stiffness_sum_.dot(look->u) + damping_sum_.dot(look->v);
-    const Eigen::MatrixXd& c = problem_.body.damping;
-    double power = 0.0, power_rate = 0.0;
+    response().Readout(state.y, f, look->motion.data());
+    const double* u = look->motion.data();
+    const double* v = u + n_;
+    const double* acc = v + n_;
+    const double* c = problem_.body.damping.data();  // column-major
+    double shear = 0.0, power = 0.0, power_rate = 0.0;
     for (int i = 0; i < n_; ++i) {
+      shear += stiffness_sum_[i] * u[i] + damping_sum_[i] * v[i];
       double cv = 0.0;
-      for (int k = 0; k < n_; ++k) cv += c(i, k) * look->v[k];
-      power += look->v[i] * cv;
-      power_rate += 2.0 * look->acc[i] * cv;
+      for (int k = 0; k < n_; ++k) cv += c[i + k * n_] * v[k];
+      power += v[i] * cv;
+      power_rate += 2.0 * acc[i] * cv;
     }
+    look->shear = shear;
     look->damping_power = power;
     look->damping_power_rate = power_rate;
   }
@@ -494,19 +494,23 @@ void Solver::AppendRow() {
   const double base_speed = table.v + s.sv;
   double kinetic = 0.5 * mt_ * base_speed * base_speed;
   double strain = 0.0, moment = 0.0, mass_u = 0.0;
+  const double* u = look.motion.data();
+  const double* v = u + n_;
+  const double* acc = v + n_;
+  const double* mass = mass_.data();  // column-major, as the stiffness
+  const double* k = problem_.body.stiffness.data();
   for (int i = 0; i < n_; ++i) {
-    r[layout_.plate_acc(i)] = base_acc + look.acc[i];
-    r[layout_.plate_disp(i)] = look.u[i];
-    kinetic += base_speed * m_[i] * look.v[i];
-    for (int j = 0; j < n_; ++j) kinetic += 0.5 * look.v[i] * mass_(i, j) * look.v[j];
-    mass_u += m_[i] * look.u[i];
-  }
-  if (n_ > 0) {
-    const Eigen::MatrixXd& k = problem_.body.stiffness;
-    for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < n_; ++j) strain += 0.5 * look.u[i] * k(i, j) * look.u[j];
+    r[layout_.plate_acc(i)] = base_acc + acc[i];
+    r[layout_.plate_disp(i)] = u[i];
+    double mass_v = 0.0, stiffness_u = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      mass_v += mass[i + j * n_] * v[j];
+      stiffness_u += k[i + j * n_] * u[j];
     }
-    moment = moment_row_.dot(look.u);
+    kinetic += v[i] * (base_speed * m_[i] + 0.5 * mass_v);
+    strain += 0.5 * u[i] * stiffness_u;
+    mass_u += m_[i] * u[i];
+    moment += moment_row_[i] * u[i];
   }
   // Work of gravity along the plane: g_x times the change of sum(m x) in the absolute frame.
   const double potential_position = mt_ * (table.u + s.s) + mass_u;

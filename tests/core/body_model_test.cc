@@ -127,5 +127,27 @@ TEST(LinearResponse, OneOscillatorUnderASineMatchesDuhamel) {
   EXPECT_NEAR(u[0], expected, 1e-13);
 }
 
+TEST(LinearResponse, ReadoutGivesToPhysicalAndAcceleration) {
+  // The reference body in stick (M, C, K, -M 1), at a state with every mode excited, under a load.
+  const BodyModel body = BuildBodyModel(testing::ReferenceStudy("free").body);
+  const LinearResponse response(body.mass, body.damping, body.stiffness, -body.coupling);
+  Eigen::VectorXd u0(3), v0(3);
+  u0 << 1e-3, -2e-3, 4e-3;  // m
+  v0 << 0.05, 0.02, -0.08;  // m/s
+  const LinearResponse::ComplexVector y = response.ToModal(u0, v0);
+  const double f = 3.7;  // m/s^2
+  Eigen::VectorXd u, v, acc;
+  response.ToPhysical(y, &u, &v);
+  response.Acceleration(u, v, f, &acc);
+  double motion[9];
+  response.Readout(y, f, motion);
+  // Rounding of sums whose terms reach |K u| / m ~ 1e2 m/s^2: 1e-12 m/s^2 is a few ulps of them.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(motion[i], u[i], 1e-15) << "u, plate " << i;         // m
+    EXPECT_NEAR(motion[3 + i], v[i], 1e-14) << "v, plate " << i;     // m/s
+    EXPECT_NEAR(motion[6 + i], acc[i], 1e-12) << "acc, plate " << i;  // m/s^2
+  }
+}
+
 }  // namespace
 }  // namespace slidelab
