@@ -95,19 +95,16 @@ void Result::Reserve(std::size_t rows) {
 RowAppender::RowAppender(Result* result)
     : result_(result), width_(result->columns.size()), block_(kBlockRows * result->columns.size()) {}
 
-double* RowAppender::NextRow() {
-  if (buffered_ == kBlockRows) Flush();
-  return block_.data() + width_ * buffered_++;
+void RowAppender::Append(const double* values) {
+  for (std::size_t c = 0; c < width_; ++c) block_[c * kBlockRows + buffered_] = values[c];
+  if (++buffered_ == kBlockRows) Flush();
 }
 
 void RowAppender::Flush() {
   if (buffered_ == 0) return;
   for (std::size_t c = 0; c < width_; ++c) {
-    std::vector<double>& column = result_->columns[c];
-    const std::size_t first = column.size();
-    column.resize(first + buffered_);
-    double* out = column.data() + first;
-    for (std::size_t k = 0; k < buffered_; ++k) out[k] = block_[k * width_ + c];
+    const double* values = block_.data() + c * kBlockRows;
+    result_->columns[c].insert(result_->columns[c].end(), values, values + buffered_);
   }
   buffered_ = 0;
 }

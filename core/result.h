@@ -71,10 +71,11 @@ struct Result {
   void Reserve(std::size_t rows);
 };
 
-// Appends rows to a Result a block at a time: each row is filled in a small row-major buffer and
-// the buffer moves into the columns every kBlockRows rows. The native solver makes 34,000 rows of
-// 26 channels for the reference study, and a push_back per value cost as much as computing it.
-// Flush() (or the destructor) moves the last rows; read the Result only after it.
+// Appends rows to a Result a block at a time, as AppendRow does one by one: each row goes into a
+// small column-major buffer, which moves into the columns every kBlockRows rows (one copy per
+// column). The native solver makes 34,000 rows of 26 channels for the reference study, and a
+// push_back per value cost as much as computing it. Flush() (or the destructor) moves the last
+// rows; read the Result only after it.
 class RowAppender {
  public:
   explicit RowAppender(Result* result);  // `result` has its columns laid out
@@ -82,7 +83,7 @@ class RowAppender {
   RowAppender(const RowAppender&) = delete;
   RowAppender& operator=(const RowAppender&) = delete;
 
-  double* NextRow();  // the next row to fill, one value per channel in channel order
+  void Append(const double* values);  // one value per channel, in channel order
   void Flush();
   std::size_t rows() const { return result_->rows() + buffered_; }  // rows appended so far
 
@@ -90,7 +91,7 @@ class RowAppender {
   static constexpr std::size_t kBlockRows = 64;
   Result* result_;
   std::size_t width_;
-  std::vector<double> block_;  // kBlockRows rows of width_ values
+  std::vector<double> block_;  // channel c's buffered values at c * kBlockRows
   std::size_t buffered_ = 0;   // rows in block_ not yet in the columns
 };
 

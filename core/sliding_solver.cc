@@ -116,6 +116,7 @@ class Solver {
   double energy_input_ = 0.0, energy_damping_ = 0.0, energy_friction_ = 0.0;
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0, initial_potential_position_ = 0.0;
   SolverStats stats_;
+  std::vector<double> row_;
   RowAppender rows_;
 };
 
@@ -152,6 +153,7 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     slip_mass_v_ = slip_->ModalRow(mass_v);
     for (Look* look : {&look_, &next_look_}) look->motion.setZero(3 * n_);
   }
+  row_.resize(layout_.count);
 }
 
 const Solver::TableSample& Solver::TableAt(double t, Side side) const {
@@ -481,8 +483,7 @@ void Solver::AppendRow() {
   const Look& look = look_;
   const TableSample& table = TableAt(s.t, s.side());
   const double base_acc = table.a + look.sliding_acc;
-  const bool first_row = rows_.rows() == 0;
-  double* r = rows_.NextRow();
+  double* r = row_.data();
   r[layout_.time] = s.t;
   r[layout_.table_acc] = table.a;
   r[layout_.table_vel] = table.v;
@@ -514,7 +515,7 @@ void Solver::AppendRow() {
   }
   // Work of gravity along the plane: g_x times the change of sum(m x) in the absolute frame.
   const double potential_position = mt_ * (table.u + s.s) + mass_u;
-  if (first_row) {
+  if (rows_.rows() == 0) {
     initial_kinetic_ = kinetic;
     initial_strain_ = strain;
     initial_potential_position_ = potential_position;
@@ -528,6 +529,7 @@ void Solver::AppendRow() {
   WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
                                energy_friction_, gravity},
                      r);
+  rows_.Append(r);
 }
 
 SolverStats Solver::Run() {

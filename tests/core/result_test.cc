@@ -31,14 +31,14 @@ TEST(RowAppender, MatchesAppendRowAcrossBlocks) {
     RowAppender rows(&result);
     EXPECT_EQ(rows.rows(), 1u);
     for (std::size_t r = 1; r < 150; ++r) {  // more than two blocks of 64, the last one partial
-      double* row = rows.NextRow();
-      for (int c = 0; c < 3; ++c) row[c] = 10.0 * r + c;
+      const double row[] = {10.0 * r, 10.0 * r + 1, 10.0 * r + 2};
+      rows.Append(row);
       EXPECT_EQ(rows.rows(), r + 1);
     }
     rows.Flush();
     ExpectRows(result, 150);
-    double* row = rows.NextRow();
-    for (int c = 0; c < 3; ++c) row[c] = 10.0 * 150 + c;
+    const double last[] = {1500.0, 1501.0, 1502.0};
+    rows.Append(last);
   }  // the destructor moves the last row
   ExpectRows(result, 151);
 }
