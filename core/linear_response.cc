@@ -98,15 +98,15 @@ LinearResponse::LinearResponse(const Eigen::MatrixXd& mass, const Eigen::MatrixX
   // u and u' are the real parts of the modes' weighted rows; u'' = mass^-1 (direction f - K u - C u')
   // applied to them. (lambda_j times the velocity rows is the same in exact arithmetic, but the
   // eigensolver's residual makes it 20 times less accurate.) Re(c y) = Re(c) Re(y) - Im(c) Im(y):
-  // a column for Re y_j and one for Im y_j.
+  // a column for Re y_j and the next for Im y_j.
   const Eigen::MatrixXcd acc_of_u = (-mass_inverse_ * stiffness).cast<Complex>();
   const Eigen::MatrixXcd acc_of_v = (-mass_inverse_ * damping).cast<Complex>();
   readout_.resize(3 * n_, 2 * m);
   for (int j = 0; j < m; ++j) {
     const Eigen::VectorXcd acc_row =
         weight_[j] * (acc_of_u * modes_.col(j).head(n_) + acc_of_v * modes_.col(j).tail(n_));
-    readout_.col(j) << modes_real_.col(j), acc_row.real();
-    readout_.col(m + j) << -modes_imag_.col(j), -acc_row.imag();
+    readout_.col(2 * j) << modes_real_.col(j), acc_row.real();
+    readout_.col(2 * j + 1) << -modes_imag_.col(j), -acc_row.imag();
   }
   readout_forcing_ = Eigen::VectorXd::Zero(3 * n_);
   readout_forcing_.tail(n_) = mass_inverse_ * direction_;
@@ -164,15 +164,14 @@ void LinearResponse::Acceleration(const Eigen::VectorXd& u, const Eigen::VectorX
 }
 
 void LinearResponse::Readout(const ComplexVector& y, double f, double* motion) const {
-  const int rows = 3 * n_;
-  const int m = mode_count();
-  const double* forcing = readout_forcing_.data();
-  for (int i = 0; i < rows; ++i) motion[i] = forcing[i] * f;
-  // Column by column, so the inner loop runs down contiguous storage.
-  const double* column = readout_.data();
-  for (int j = 0; j < 2 * m; ++j, column += rows) {
-    const double x = j < m ? y[j].real() : y[j - m].imag();
-    for (int i = 0; i < rows; ++i) motion[i] += column[i] * x;
+  const int columns = 2 * mode_count();
+  // std::complex<double> is laid out as two doubles, real first ([complex.numbers]).
+  const double* x = reinterpret_cast<const double*>(y.data());
+  const double* row = readout_.data();
+  for (int i = 0; i < 3 * n_; ++i, row += columns) {
+    double sum = readout_forcing_[i] * f;
+    for (int j = 0; j < columns; ++j) sum += row[j] * x[j];
+    motion[i] = sum;
   }
 }
 

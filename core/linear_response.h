@@ -76,8 +76,9 @@ class LinearResponse {
   Eigen::VectorXd weight_;          // 2 for a complex pair, 1 for a real mode
   Eigen::MatrixXcd modes_;          // kept eigenvectors as columns (2n x kept)
   Eigen::MatrixXd modes_real_, modes_imag_;  // weight times their real and imaginary parts
-  // [u; u'; u''] = readout_ [Re y; Im y] + readout_forcing_ f (3n x 2 kept, column-major).
-  Eigen::MatrixXd readout_;
+  // [u; u'; u''] = readout_ x + readout_forcing_ f, x = (Re y_0, Im y_0, Re y_1, ...) the modal
+  // state's own storage read as doubles; row-major (3n x 2 kept), so each value is one dot product.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> readout_;
   Eigen::VectorXd readout_forcing_;  // [0; 0; mass^-1 direction]
   Eigen::MatrixXcd modes_inverse_;  // the matching rows of the inverse (kept x 2n)
   Eigen::VectorXcd forcing_modal_;  // kept rows of modes^-1 [0; mass^-1 direction]
