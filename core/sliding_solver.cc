@@ -293,6 +293,10 @@ void Solver::Inspect(const State& state, Look* look) const {
 }
 
 void Solver::CheckFinite(const State& state) const {
+  // Every step asks: one sum is finite when every value is, so the usual case is one test.
+  double sum = state.s + state.sv;
+  for (const std::complex<double>& value : state.y) sum += value.real() + value.imag();
+  if (std::isfinite(sum) && std::abs(state.s) < 1e3) return;
   bool finite = std::isfinite(state.s) && std::isfinite(state.sv);
   for (int k = 0; finite && k < state.y.size(); ++k) finite = std::isfinite(state.y[k].real()) && std::isfinite(state.y[k].imag());
   // A sliding that outruns a kilometre is a runaway state, not a result.
