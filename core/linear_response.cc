@@ -182,6 +182,12 @@ Eigen::RowVectorXcd LinearResponse::ModalRow(const Eigen::RowVectorXd& physical)
 }
 
 namespace {
+// a b as (Re a Re b - Im a Im b, Re a Im b + Im a Re b): what operator* gives for finite values,
+// without its C99 recovery of NaN products (a state that goes non-finite stops the run anyway).
+inline std::complex<double> Times(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
 // Re(a b) without forming the complex product.
 inline double RealOfProduct(std::complex<double> a, std::complex<double> b) { return a.real() * b.real() - a.imag() * b.imag(); }
 }  // namespace
@@ -273,10 +279,13 @@ void LinearResponse::Advance(ComplexVector* y, const StepCoefficients& c, const 
     plus_weight[j] = Complex(0.0, -0.5 * f.terms[j].amplitude) * e;
     minus_weight[j] = Complex(0.0, 0.5 * f.terms[j].amplitude) * std::conj(e);
   }
+  Complex* state = y->data();
   for (int k = 0; k < mode_count(); ++k) {
     Complex forced = f.offset * c.line0[k] + f.slope * c.line1[k];
-    for (int j = 0; j < f.term_count; ++j) forced += plus_weight[j] * c.plus[j][k] + minus_weight[j] * c.minus[j][k];
-    (*y)[k] = c.decay[k] * (*y)[k] + forcing_modal_[k] * forced;
+    for (int j = 0; j < f.term_count; ++j) {
+      forced += Times(plus_weight[j], c.plus[j][k]) + Times(minus_weight[j], c.minus[j][k]);
+    }
+    state[k] = Times(c.decay[k], state[k]) + Times(forcing_modal_[k], forced);
   }
 }
 
