@@ -167,11 +167,20 @@ void LinearResponse::Readout(const ComplexVector& y, double f, double* motion) c
   const int columns = 2 * mode_count();
   // std::complex<double> is laid out as two doubles, real first ([complex.numbers]).
   const double* x = reinterpret_cast<const double*>(y.data());
-  const double* row = readout_.data();
-  for (int i = 0; i < 3 * n_; ++i, row += columns) {
-    double sum = readout_forcing_[i] * f;
-    for (int j = 0; j < columns; ++j) sum += row[j] * x[j];
-    motion[i] = sum;
+  // Plate i's u, u' and u'' together: one pass over x serves three dot products.
+  for (int i = 0; i < n_; ++i) {
+    const double* u_row = readout_.data() + i * columns;
+    const double* v_row = u_row + n_ * columns;
+    const double* acc_row = v_row + n_ * columns;
+    double u = 0.0, v = 0.0, acc = readout_forcing_[2 * n_ + i] * f;
+    for (int j = 0; j < columns; ++j) {
+      u += u_row[j] * x[j];
+      v += v_row[j] * x[j];
+      acc += acc_row[j] * x[j];
+    }
+    motion[i] = u;
+    motion[n_ + i] = v;
+    motion[2 * n_ + i] = acc;
   }
 }
 
