@@ -44,6 +44,10 @@ class Solver {
     // terms and the rows all ask for them).
     mutable bool derived = false;
     mutable double required = 0.0, required_rate = 0.0, sliding_acc = 0.0;
+    // Slip: m^T u and m^T u' of the modal state, for the momentum integrals of the steps that end
+    // and start here (Propagate); computed once.
+    mutable bool momentum_known = false;
+    mutable double mass_u = 0.0, mass_v = 0.0;
   };
   // Everything at a state that the energy terms, events and rows need.
   struct Look {
@@ -69,6 +73,7 @@ class Solver {
   StepForcing Forcing(double t) const;
   void Propagate(const State& from, double t, State* to) const;
   void Derive(const State& state) const;
+  void DeriveMomentum(const State& state) const;
   double RequiredFriction(const State& state) const;                // N, stick
   double RequiredFrictionRate(const State& state) const;            // N/s, stick
   double SlidingAcceleration(const State& state) const;            // m/s^2, slip
@@ -193,6 +198,7 @@ void Solver::Propagate(const State& from, double t, State* to) const {
   *to = from;
   to->t = t;
   to->derived = false;
+  to->momentum_known = false;
   to->left = t > from.t && t == NextBreakpoint(from.t);
   const double tau = t - from.t;
   if (n_ > 0 && tau > 0.0) {
@@ -212,10 +218,10 @@ void Solver::Propagate(const State& from, double t, State* to) const {
     const double g_total = slip_force_ / mt_ + gx_;
     double mu_change = 0.0, mv_change = 0.0;
     if (n_ > 0) {
-      const double mu_from = slip_->Project(slip_mass_u_, from.y);
-      const double mv_from = slip_->Project(slip_mass_v_, from.y);
-      mu_change = slip_->Project(slip_mass_u_, to->y) - mu_from - mv_from * tau;
-      mv_change = slip_->Project(slip_mass_v_, to->y) - mv_from;
+      DeriveMomentum(from);
+      DeriveMomentum(*to);
+      mu_change = to->mass_u - from.mass_u - from.mass_v * tau;
+      mv_change = to->mass_v - from.mass_v;
     }
     const TableSample& start = TableAt(from.t, from.side());
     const double vg_from = start.v, ug_from = start.u;
@@ -242,6 +248,13 @@ void Solver::Derive(const State& state) const {
     const double mass_acc = n_ > 0 ? slip_->ProjectRate(slip_mass_v_, state.y, slip_force_) : 0.0;
     state.sliding_acc = (slip_force_ + mt_ * gx_ - mass_acc) / mt_ - table.a;
   }
+}
+
+void Solver::DeriveMomentum(const State& state) const {
+  if (state.momentum_known) return;
+  state.momentum_known = true;
+  state.mass_u = slip_->Project(slip_mass_u_, state.y);
+  state.mass_v = slip_->Project(slip_mass_v_, state.y);
 }
 
 double Solver::RequiredFriction(const State& state) const {
@@ -432,6 +445,7 @@ void Solver::EnterPhase(Phase phase, int direction) {
   phase_ = phase;
   direction_ = direction;
   state_.derived = false;
+  state_.momentum_known = false;
   if (phase == Phase::kSlip) {
     slip_force_ = -SlidingCoefficient(problem_.friction, 0.0) * normal_ * direction;
     result_->events.push_back({state_.t, EventKind::kSlipStart, direction});
@@ -472,6 +486,7 @@ void Solver::StepSlipIntegrator(double t_end) {
   state_.sv = outcome.stopped ? 0.0 : x.sv;
   state_.left = false;
   state_.derived = false;
+  state_.momentum_known = false;
   if (n_ > 0) state_.y = slip_->ToModal(x.u, x.v);
   energy_input_ = x.energy_input;
   energy_damping_ = x.energy_damping;
