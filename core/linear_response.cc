@@ -233,6 +233,23 @@ double LinearResponse::ProjectSecondRate(const Eigen::RowVectorXcd& row, const C
   return sum;
 }
 
+void LinearResponse::ProjectRates(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate,
+                                  double* rate_out, double* second_rate_out) const {
+  double sum = 0.0, second_sum = 0.0;
+  const std::complex<double>* r = row.data();
+  const std::complex<double>* yp = y.data();
+  const std::complex<double>* l = lambda_.data();
+  const std::complex<double>* b = forcing_modal_.data();
+  for (int j = 0; j < row.size(); ++j) {
+    const std::complex<double> rate(RealOfProduct(l[j], yp[j]) + b[j].real() * f,
+                                    l[j].real() * yp[j].imag() + l[j].imag() * yp[j].real() + b[j].imag() * f);
+    sum += RealOfProduct(r[j], rate);
+    second_sum += RealOfProduct(r[j], Times(l[j], rate) + b[j] * f_rate);
+  }
+  *rate_out = sum;
+  *second_rate_out = second_sum;
+}
+
 bool LinearResponse::StepCoefficients::matches(double tau_in, const StepForcing& forcing) const {
   // Steps of one nominal length differ in their last bits (k h - (k-1) h at t = 30 s is off by
   // ~4e-15 s): within 1e-10 relative (1e-13 s for a 1 ms step) it is the same step.

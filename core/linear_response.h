@@ -52,6 +52,9 @@ class LinearResponse {
   // Its first and second time derivatives for forcing value f (and rate f_rate).
   double ProjectRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f) const;
   double ProjectSecondRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate) const;
+  // Both at once (the same values), sharing the modal rates.
+  void ProjectRates(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate, double* rate,
+                    double* second_rate) const;
 
   // What a step of length tau needs, for the forcing's sinusoid frequencies.
   struct StepCoefficients {

@@ -239,8 +239,8 @@ void Solver::Derive(const State& state) const {
     // The friction that holds the base: total momentum with s'' = 0, F = M_t (a_g - g_x) + m^T u''
     // (for plates the same as m0 a_g - V - m0 g_x).
     const double f = table.a - gx_;
-    const double mass_acc = n_ > 0 ? stick_->ProjectRate(stick_mass_v_, state.y, f) : 0.0;
-    const double mass_jerk = n_ > 0 ? stick_->ProjectSecondRate(stick_mass_v_, state.y, f, table.jerk) : 0.0;
+    double mass_acc = 0.0, mass_jerk = 0.0;
+    if (n_ > 0) stick_->ProjectRates(stick_mass_v_, state.y, f, table.jerk, &mass_acc, &mass_jerk);
     state.required = mt_ * f + mass_acc;
     state.required_rate = mt_ * table.jerk + mass_jerk;
     state.sliding_acc = 0.0;

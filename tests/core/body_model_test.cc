@@ -149,5 +149,21 @@ TEST(LinearResponse, ReadoutGivesToPhysicalAndAcceleration) {
   }
 }
 
+TEST(LinearResponse, ProjectRatesGivesProjectRateAndProjectSecondRate) {
+  const BodyModel body = BuildBodyModel(testing::ReferenceStudy("free").body);
+  const LinearResponse response(body.mass, body.damping, body.stiffness, -body.coupling);
+  Eigen::VectorXd u0(3), v0(3);
+  u0 << 1e-3, -2e-3, 4e-3;  // m
+  v0 << 0.05, 0.02, -0.08;  // m/s
+  const LinearResponse::ComplexVector y = response.ToModal(u0, v0);
+  Eigen::RowVectorXd physical = Eigen::RowVectorXd::Zero(6);
+  physical.tail(3) = body.coupling.transpose();  // m^T u'
+  const Eigen::RowVectorXcd row = response.ModalRow(physical);
+  double rate = 0.0, second_rate = 0.0;
+  response.ProjectRates(row, y, 3.7, -12.0, &rate, &second_rate);
+  EXPECT_EQ(rate, response.ProjectRate(row, y, 3.7));  // the same arithmetic, so the same bits
+  EXPECT_EQ(second_rate, response.ProjectSecondRate(row, y, 3.7, -12.0));
+}
+
 }  // namespace
 }  // namespace slidelab
