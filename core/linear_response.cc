@@ -95,6 +95,21 @@ LinearResponse::LinearResponse(const Eigen::MatrixXd& mass, const Eigen::MatrixX
   }
   modes_real_ = modes_.real() * weight_.asDiagonal();
   modes_imag_ = modes_.imag() * weight_.asDiagonal();
+  // u and u' are the real parts of the modes' weighted rows; u'' = mass^-1 (direction f - K u - C u')
+  // applied to them. (lambda_j times the velocity rows is the same in exact arithmetic, but the
+  // eigensolver's residual makes it 20 times less accurate.) Re(c y) = Re(c) Re(y) - Im(c) Im(y):
+  // a column for Re y_j and the next for Im y_j.
+  const Eigen::MatrixXcd acc_of_u = (-mass_inverse_ * stiffness).cast<Complex>();
+  const Eigen::MatrixXcd acc_of_v = (-mass_inverse_ * damping).cast<Complex>();
+  readout_.resize(3 * n_, 2 * m);
+  for (int j = 0; j < m; ++j) {
+    const Eigen::VectorXcd acc_row =
+        weight_[j] * (acc_of_u * modes_.col(j).head(n_) + acc_of_v * modes_.col(j).tail(n_));
+    readout_.col(2 * j) << modes_real_.col(j), acc_row.real();
+    readout_.col(2 * j + 1) << -modes_imag_.col(j), -acc_row.imag();
+  }
+  readout_forcing_ = Eigen::VectorXd::Zero(3 * n_);
+  readout_forcing_.tail(n_) = mass_inverse_ * direction_;
 }
 
 LinearResponse::ComplexVector LinearResponse::ToModal(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
@@ -148,6 +163,27 @@ void LinearResponse::Acceleration(const Eigen::VectorXd& u, const Eigen::VectorX
   }
 }
 
+void LinearResponse::Readout(const ComplexVector& y, double f, double* motion) const {
+  const int columns = 2 * mode_count();
+  // std::complex<double> is laid out as two doubles, real first ([complex.numbers]).
+  const double* x = reinterpret_cast<const double*>(y.data());
+  // Plate i's u, u' and u'' together: one pass over x serves three dot products.
+  for (int i = 0; i < n_; ++i) {
+    const double* u_row = readout_.data() + i * columns;
+    const double* v_row = u_row + n_ * columns;
+    const double* acc_row = v_row + n_ * columns;
+    double u = 0.0, v = 0.0, acc = readout_forcing_[2 * n_ + i] * f;
+    for (int j = 0; j < columns; ++j) {
+      u += u_row[j] * x[j];
+      v += v_row[j] * x[j];
+      acc += acc_row[j] * x[j];
+    }
+    motion[i] = u;
+    motion[n_ + i] = v;
+    motion[2 * n_ + i] = acc;
+  }
+}
+
 Eigen::RowVectorXcd LinearResponse::ModalRow(const Eigen::RowVectorXd& physical) const {
   Eigen::RowVectorXcd row = physical.cast<Complex>() * modes_;
   for (int j = 0; j < row.size(); ++j) row[j] *= weight_[j];
@@ -155,6 +191,12 @@ Eigen::RowVectorXcd LinearResponse::ModalRow(const Eigen::RowVectorXd& physical)
 }
 
 namespace {
+// a b as (Re a Re b - Im a Im b, Re a Im b + Im a Re b): what operator* gives for finite values,
+// without its C99 recovery of NaN products (a state that goes non-finite stops the run anyway).
+inline std::complex<double> Times(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
 // Re(a b) without forming the complex product.
 inline double RealOfProduct(std::complex<double> a, std::complex<double> b) { return a.real() * b.real() - a.imag() * b.imag(); }
 }  // namespace
@@ -189,6 +231,23 @@ double LinearResponse::ProjectSecondRate(const Eigen::RowVectorXcd& row, const C
     sum += (row[j] * (lambda_[j] * rate + forcing_modal_[j] * f_rate)).real();
   }
   return sum;
+}
+
+void LinearResponse::ProjectRates(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate,
+                                  double* rate_out, double* second_rate_out) const {
+  double sum = 0.0, second_sum = 0.0;
+  const std::complex<double>* r = row.data();
+  const std::complex<double>* yp = y.data();
+  const std::complex<double>* l = lambda_.data();
+  const std::complex<double>* b = forcing_modal_.data();
+  for (int j = 0; j < row.size(); ++j) {
+    const std::complex<double> rate(RealOfProduct(l[j], yp[j]) + b[j].real() * f,
+                                    l[j].real() * yp[j].imag() + l[j].imag() * yp[j].real() + b[j].imag() * f);
+    sum += RealOfProduct(r[j], rate);
+    second_sum += RealOfProduct(r[j], Times(l[j], rate) + b[j] * f_rate);
+  }
+  *rate_out = sum;
+  *second_rate_out = second_sum;
 }
 
 bool LinearResponse::StepCoefficients::matches(double tau_in, const StepForcing& forcing) const {
@@ -246,10 +305,13 @@ void LinearResponse::Advance(ComplexVector* y, const StepCoefficients& c, const 
     plus_weight[j] = Complex(0.0, -0.5 * f.terms[j].amplitude) * e;
     minus_weight[j] = Complex(0.0, 0.5 * f.terms[j].amplitude) * std::conj(e);
   }
+  Complex* state = y->data();
   for (int k = 0; k < mode_count(); ++k) {
     Complex forced = f.offset * c.line0[k] + f.slope * c.line1[k];
-    for (int j = 0; j < f.term_count; ++j) forced += plus_weight[j] * c.plus[j][k] + minus_weight[j] * c.minus[j][k];
-    (*y)[k] = c.decay[k] * (*y)[k] + forcing_modal_[k] * forced;
+    for (int j = 0; j < f.term_count; ++j) {
+      forced += Times(plus_weight[j], c.plus[j][k]) + Times(minus_weight[j], c.minus[j][k]);
+    }
+    state[k] = Times(c.decay[k], state[k]) + Times(forcing_modal_[k], forced);
   }
 }
 

@@ -41,6 +41,10 @@ class LinearResponse {
   void ToPhysical(const ComplexVector& y, Eigen::VectorXd* u, Eigen::VectorXd* v) const;
   // u'' at a physical state for forcing value f, into `acc`.
   void Acceleration(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double f, Eigen::VectorXd* acc) const;
+  // u, u' and u'' of a modal state for forcing value f, stacked into `motion` (3n values), in one
+  // pass over a precomputed real matrix: what ToPhysical and Acceleration give, to rounding, at
+  // about a third of their cost (the solver reads all three at every step for its rows).
+  void Readout(const ComplexVector& y, double f, double* motion) const;
 
   // A scalar q = w_u . u + w_v . u' of the state as a modal row: q = Project(row, y).
   Eigen::RowVectorXcd ModalRow(const Eigen::RowVectorXd& physical) const;
@@ -48,6 +52,9 @@ class LinearResponse {
   // Its first and second time derivatives for forcing value f (and rate f_rate).
   double ProjectRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f) const;
   double ProjectSecondRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate) const;
+  // Both at once (the same values), sharing the modal rates.
+  void ProjectRates(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate, double* rate,
+                    double* second_rate) const;
 
   // What a step of length tau needs, for the forcing's sinusoid frequencies.
   struct StepCoefficients {
@@ -72,6 +79,10 @@ class LinearResponse {
   Eigen::VectorXd weight_;          // 2 for a complex pair, 1 for a real mode
   Eigen::MatrixXcd modes_;          // kept eigenvectors as columns (2n x kept)
   Eigen::MatrixXd modes_real_, modes_imag_;  // weight times their real and imaginary parts
+  // [u; u'; u''] = readout_ x + readout_forcing_ f, x = (Re y_0, Im y_0, Re y_1, ...) the modal
+  // state's own storage read as doubles; row-major (3n x 2 kept), so each value is one dot product.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> readout_;
+  Eigen::VectorXd readout_forcing_;  // [0; 0; mass^-1 direction]
   Eigen::MatrixXcd modes_inverse_;  // the matching rows of the inverse (kept x 2n)
   Eigen::VectorXcd forcing_modal_;  // kept rows of modes^-1 [0; mass^-1 direction]
   Eigen::MatrixXd mass_inverse_;

@@ -92,6 +92,23 @@ void Result::Reserve(std::size_t rows) {
   for (auto& column : columns) column.reserve(rows);
 }
 
+RowAppender::RowAppender(Result* result)
+    : result_(result), width_(result->columns.size()), block_(kBlockRows * result->columns.size()) {}
+
+void RowAppender::Append(const double* values) {
+  for (std::size_t c = 0; c < width_; ++c) block_[c * kBlockRows + buffered_] = values[c];
+  if (++buffered_ == kBlockRows) Flush();
+}
+
+void RowAppender::Flush() {
+  if (buffered_ == 0) return;
+  for (std::size_t c = 0; c < width_; ++c) {
+    const double* values = block_.data() + c * kBlockRows;
+    result_->columns[c].insert(result_->columns[c].end(), values, values + buffered_);
+  }
+  buffered_ = 0;
+}
+
 Result MakeResult(const std::string& engine, const Scenario& scenario) {
   Result result;
   result.engine = engine;

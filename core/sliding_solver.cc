@@ -44,10 +44,15 @@ class Solver {
     // terms and the rows all ask for them).
     mutable bool derived = false;
     mutable double required = 0.0, required_rate = 0.0, sliding_acc = 0.0;
+    // Slip: m^T u and m^T u' of the modal state, for the momentum integrals of the steps that end
+    // and start here (Propagate); computed once.
+    mutable bool momentum_known = false;
+    mutable double mass_u = 0.0, mass_v = 0.0;
   };
   // Everything at a state that the energy terms, events and rows need.
   struct Look {
-    Eigen::VectorXd u, v, acc;  // plates relative to the base: m, m/s, m/s^2
+    // The plates relative to the base, stacked: u (m), then u' (m/s), then u'' (m/s^2).
+    Eigen::VectorXd motion;
     double friction = 0.0;      // N
     double friction_rate = 0.0; // N/s (stick)
     double shear = 0.0;         // N
@@ -68,6 +73,7 @@ class Solver {
   StepForcing Forcing(double t) const;
   void Propagate(const State& from, double t, State* to) const;
   void Derive(const State& state) const;
+  void DeriveMomentum(const State& state) const;
   double RequiredFriction(const State& state) const;                // N, stick
   double RequiredFrictionRate(const State& state) const;            // N/s, stick
   double SlidingAcceleration(const State& state) const;            // m/s^2, slip
@@ -116,10 +122,12 @@ class Solver {
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0, initial_potential_position_ = 0.0;
   SolverStats stats_;
   std::vector<double> row_;
+  RowAppender rows_;
 };
 
 Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverSettings& settings, Result* result)
-    : problem_(problem), table_(table), settings_(settings), result_(result), layout_(problem.body.size()) {
+    : problem_(problem), table_(table), settings_(settings), result_(result), layout_(problem.body.size()),
+      rows_(result) {
   n_ = problem.body.size();
   mt_ = problem.body.total_mass();
   gx_ = problem.gravity_along;
@@ -148,11 +156,7 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     stick_mass_v_ = stick_->ModalRow(mass_v);
     slip_mass_u_ = slip_->ModalRow(mass_u);
     slip_mass_v_ = slip_->ModalRow(mass_v);
-    for (Look* look : {&look_, &next_look_}) {
-      look->u.setZero(n_);
-      look->v.setZero(n_);
-      look->acc.setZero(n_);
-    }
+    for (Look* look : {&look_, &next_look_}) look->motion.setZero(3 * n_);
   }
   row_.resize(layout_.count);
 }
@@ -194,6 +198,7 @@ void Solver::Propagate(const State& from, double t, State* to) const {
   *to = from;
   to->t = t;
   to->derived = false;
+  to->momentum_known = false;
   to->left = t > from.t && t == NextBreakpoint(from.t);
   const double tau = t - from.t;
   if (n_ > 0 && tau > 0.0) {
@@ -213,10 +218,10 @@ void Solver::Propagate(const State& from, double t, State* to) const {
     const double g_total = slip_force_ / mt_ + gx_;
     double mu_change = 0.0, mv_change = 0.0;
     if (n_ > 0) {
-      const double mu_from = slip_->Project(slip_mass_u_, from.y);
-      const double mv_from = slip_->Project(slip_mass_v_, from.y);
-      mu_change = slip_->Project(slip_mass_u_, to->y) - mu_from - mv_from * tau;
-      mv_change = slip_->Project(slip_mass_v_, to->y) - mv_from;
+      DeriveMomentum(from);
+      DeriveMomentum(*to);
+      mu_change = to->mass_u - from.mass_u - from.mass_v * tau;
+      mv_change = to->mass_v - from.mass_v;
     }
     const TableSample& start = TableAt(from.t, from.side());
     const double vg_from = start.v, ug_from = start.u;
@@ -234,8 +239,8 @@ void Solver::Derive(const State& state) const {
     // The friction that holds the base: total momentum with s'' = 0, F = M_t (a_g - g_x) + m^T u''
     // (for plates the same as m0 a_g - V - m0 g_x).
     const double f = table.a - gx_;
-    const double mass_acc = n_ > 0 ? stick_->ProjectRate(stick_mass_v_, state.y, f) : 0.0;
-    const double mass_jerk = n_ > 0 ? stick_->ProjectSecondRate(stick_mass_v_, state.y, f, table.jerk) : 0.0;
+    double mass_acc = 0.0, mass_jerk = 0.0;
+    if (n_ > 0) stick_->ProjectRates(stick_mass_v_, state.y, f, table.jerk, &mass_acc, &mass_jerk);
     state.required = mt_ * f + mass_acc;
     state.required_rate = mt_ * table.jerk + mass_jerk;
     state.sliding_acc = 0.0;
@@ -243,6 +248,13 @@ void Solver::Derive(const State& state) const {
     const double mass_acc = n_ > 0 ? slip_->ProjectRate(slip_mass_v_, state.y, slip_force_) : 0.0;
     state.sliding_acc = (slip_force_ + mt_ * gx_ - mass_acc) / mt_ - table.a;
   }
+}
+
+void Solver::DeriveMomentum(const State& state) const {
+  if (state.momentum_known) return;
+  state.momentum_known = true;
+  state.mass_u = slip_->Project(slip_mass_u_, state.y);
+  state.mass_v = slip_->Project(slip_mass_v_, state.y);
 }
 
 double Solver::RequiredFriction(const State& state) const {
@@ -263,18 +275,21 @@ double Solver::SlidingAcceleration(const State& state) const {
 void Solver::Inspect(const State& state, Look* look) const {
   const TableSample& table = TableAt(state.t, state.side());
   if (n_ > 0) {
-    response().ToPhysical(state.y, &look->u, &look->v);
     const double f = phase_ == Phase::kStick ? table.a - gx_ : slip_force_;
-    response().Acceleration(look->u, look->v, f, &look->acc);
-    look->shear = stiffness_sum_.dot(look->u) + damping_sum_.dot(look->v);
-    const Eigen::MatrixXd& c = problem_.body.damping;
-    double power = 0.0, power_rate = 0.0;
+    response().Readout(state.y, f, look->motion.data());
+    const double* u = look->motion.data();
+    const double* v = u + n_;
+    const double* acc = v + n_;
+    const double* c = problem_.body.damping.data();  // column-major
+    double shear = 0.0, power = 0.0, power_rate = 0.0;
     for (int i = 0; i < n_; ++i) {
+      shear += stiffness_sum_[i] * u[i] + damping_sum_[i] * v[i];
       double cv = 0.0;
-      for (int k = 0; k < n_; ++k) cv += c(i, k) * look->v[k];
-      power += look->v[i] * cv;
-      power_rate += 2.0 * look->acc[i] * cv;
+      for (int k = 0; k < n_; ++k) cv += c[i + k * n_] * v[k];
+      power += v[i] * cv;
+      power_rate += 2.0 * acc[i] * cv;
     }
+    look->shear = shear;
     look->damping_power = power;
     look->damping_power_rate = power_rate;
   }
@@ -291,6 +306,10 @@ void Solver::Inspect(const State& state, Look* look) const {
 }
 
 void Solver::CheckFinite(const State& state) const {
+  // Every step asks: one sum is finite when every value is, so the usual case is one test.
+  double sum = state.s + state.sv;
+  for (const std::complex<double>& value : state.y) sum += value.real() + value.imag();
+  if (std::isfinite(sum) && std::abs(state.s) < 1e3) return;
   bool finite = std::isfinite(state.s) && std::isfinite(state.sv);
   for (int k = 0; finite && k < state.y.size(); ++k) finite = std::isfinite(state.y[k].real()) && std::isfinite(state.y[k].imag());
   // A sliding that outruns a kilometre is a runaway state, not a result.
@@ -426,6 +445,7 @@ void Solver::EnterPhase(Phase phase, int direction) {
   phase_ = phase;
   direction_ = direction;
   state_.derived = false;
+  state_.momentum_known = false;
   if (phase == Phase::kSlip) {
     slip_force_ = -SlidingCoefficient(problem_.friction, 0.0) * normal_ * direction;
     result_->events.push_back({state_.t, EventKind::kSlipStart, direction});
@@ -466,6 +486,7 @@ void Solver::StepSlipIntegrator(double t_end) {
   state_.sv = outcome.stopped ? 0.0 : x.sv;
   state_.left = false;
   state_.derived = false;
+  state_.momentum_known = false;
   if (n_ > 0) state_.y = slip_->ToModal(x.u, x.v);
   energy_input_ = x.energy_input;
   energy_damping_ = x.energy_damping;
@@ -493,23 +514,27 @@ void Solver::AppendRow() {
   const double base_speed = table.v + s.sv;
   double kinetic = 0.5 * mt_ * base_speed * base_speed;
   double strain = 0.0, moment = 0.0, mass_u = 0.0;
+  const double* u = look.motion.data();
+  const double* v = u + n_;
+  const double* acc = v + n_;
+  const double* mass = mass_.data();  // column-major, as the stiffness
+  const double* k = problem_.body.stiffness.data();
   for (int i = 0; i < n_; ++i) {
-    r[layout_.plate_acc(i)] = base_acc + look.acc[i];
-    r[layout_.plate_disp(i)] = look.u[i];
-    kinetic += base_speed * m_[i] * look.v[i];
-    for (int j = 0; j < n_; ++j) kinetic += 0.5 * look.v[i] * mass_(i, j) * look.v[j];
-    mass_u += m_[i] * look.u[i];
-  }
-  if (n_ > 0) {
-    const Eigen::MatrixXd& k = problem_.body.stiffness;
-    for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < n_; ++j) strain += 0.5 * look.u[i] * k(i, j) * look.u[j];
+    r[layout_.plate_acc(i)] = base_acc + acc[i];
+    r[layout_.plate_disp(i)] = u[i];
+    double mass_v = 0.0, stiffness_u = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      mass_v += mass[i + j * n_] * v[j];
+      stiffness_u += k[i + j * n_] * u[j];
     }
-    moment = moment_row_.dot(look.u);
+    kinetic += v[i] * (base_speed * m_[i] + 0.5 * mass_v);
+    strain += 0.5 * u[i] * stiffness_u;
+    mass_u += m_[i] * u[i];
+    moment += moment_row_[i] * u[i];
   }
   // Work of gravity along the plane: g_x times the change of sum(m x) in the absolute frame.
   const double potential_position = mt_ * (table.u + s.s) + mass_u;
-  if (result_->rows() == 0) {
+  if (rows_.rows() == 0) {
     initial_kinetic_ = kinetic;
     initial_strain_ = strain;
     initial_potential_position_ = potential_position;
@@ -523,7 +548,7 @@ void Solver::AppendRow() {
   WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
                                energy_friction_, gravity},
                      r);
-  result_->AppendRow(r);
+  rows_.Append(r);
 }
 
 SolverStats Solver::Run() {
@@ -581,6 +606,7 @@ SolverStats Solver::Run() {
     }
     AppendRow();
   }
+  rows_.Flush();
   return stats_;
 }
 
