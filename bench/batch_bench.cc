@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/batch_runner.h"
+#include "core/memory_reuse.h"
 #include "core/modal_sliding_kernel.h"
 #include "core/record_reader.h"
 #include "core/rigid_block_kernel.h"
@@ -225,4 +226,13 @@ BENCHMARK(BM_Batch)->Args({2000, 1})->Args({20, 3})->Args({200, 3})->Args({2000,
 }  // namespace
 }  // namespace slidelab
 
-BENCHMARK_MAIN();
+// As the slidelab program runs (core/memory_reuse.h): one run's freed channels are reused by the
+// next, so the loop measures the solver, not the kernel's page faults.
+int main(int argc, char** argv) {
+  slidelab::KeepFreedMemoryForReuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

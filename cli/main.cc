@@ -3,11 +3,13 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/memory_reuse.h"
 #include "core/result_writer.h"
 #include "engines/engine_registry.h"
 
 int main(int argc, char** argv) {
   using namespace slidelab;
+  KeepFreedMemoryForReuse();
   CLI::App app{"slidelab: a flexible body sliding on a shaking table or a slope, compared across formulations "
                "and physics engines.\nExit codes: 0 done, 1 a check failed, 2 bad input, 3 engine cannot run the "
                "scenario or was not compiled in, 4 a run failed (NaN or runaway state)."};

@@ -2,6 +2,7 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 
 add_library(slidelab_core
   atomic_file.cc
+  memory_reuse.cc
   body_model.cc
   compare_metrics.cc
   compare_section.cc
