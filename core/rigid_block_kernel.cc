@@ -16,7 +16,8 @@ double FirstStop(double c0, double c1, double c2, double h, double sign) {
   // The function is quadratic: it can reach zero and come back only around its vertex.
   double candidate = -1.0;
   if (sign * q_end <= 0.0) candidate = h;
-  if (c2 != 0.0) {
+  // Only when the end does not cross: otherwise the smaller root below is the first stop anyway.
+  if (c2 != 0.0 && candidate < 0.0) {
     const double vertex = -c1 / (2.0 * c2);
     if (vertex > 0.0 && vertex < h) {
       const double q_vertex = c0 + vertex * (c1 + vertex * c2);
@@ -86,9 +87,11 @@ bool StaysPositive(double c0, double c1, double c2, double h, double sign) {
 std::size_t SlideThroughWholeIntervals(std::span<const double> a, std::size_t i, double dt,
                                        double drive, int direction, double* s, double* sv, double* max_abs) {
   double position = *s, velocity = *sv, peak = *max_abs;
-  const double dt_squared = dt * dt;
+  if (velocity == 0.0) return i;  // a slip's first interval starts at rest: the general step takes it
+  // Constants of the position update, so that the loop has no division.
+  const double half_dt_squared = 0.5 * dt * dt, sixth_dt_squared = dt * dt / 6.0;
   const double d = direction;
-  for (; i + 1 < a.size() && velocity != 0.0; ++i) {
+  for (; i + 1 < a.size(); ++i) {
     // Over the interval s'(y) = v + b0 y - (rise / 2 dt) y^2: StaysPositive's test, written for
     // this quadratic so that its end value is the new velocity itself.
     const double rise = a[i + 1] - a[i];  // the table's acceleration change over the interval
@@ -98,8 +101,8 @@ std::size_t SlideThroughWholeIntervals(std::span<const double> a, std::size_t i,
     // An interior minimum of d s' (d rise < 0, vertex inside) that reaches zero: a stop.
     const bool vertex_inside = d * rise < 0.0 && d * b0 < 0.0 && d * b0 > d * rise;
     if (vertex_inside && -2.0 * velocity * rise <= b0 * b0 * dt) break;
-    position += dt * velocity + dt_squared * (0.5 * b0 - rise / 6.0);
-    velocity = velocity_end;
+    position += dt * velocity + half_dt_squared * b0 - sixth_dt_squared * rise;
+    velocity = velocity_end;  // of the slip's sign, so not zero
     peak = std::max(peak, std::abs(position));
   }
   *s = position;
@@ -197,7 +200,7 @@ RigidBlockSummary SlideRigidBlock(std::span<const double> a, double dt, const Ri
       const double stop =
           StaysPositive(sv, b0, -0.5 * slope, span, direction) ? -1.0 : FirstStop(sv, b0, -0.5 * slope, span, direction);
       const double y = stop > 0.0 ? stop : span;
-      s += y * (sv + y * (0.5 * b0 - slope * y / 6.0));
+      s += y * (sv + y * (0.5 * b0 - slope * y * (1.0 / 6.0)));
       sv = stop > 0.0 ? 0.0 : sv + y * (b0 - 0.5 * slope * y);
       track(s);
       x += y;
