@@ -24,7 +24,12 @@ void PrintSummaryTable(const std::vector<RunSummary>& runs, std::ostream& out) {
     std::string label;
     std::function<std::string(const RunSummary&)> cell;
   };
-  auto number = [](double value, const char* format) { return fmt::format(fmt::runtime(format), value); };
+  auto number = [](double value, const char* format) {
+    std::string text = fmt::format(fmt::runtime(format), value);
+    // A value that rounds to zero is printed 0.000, whatever the sign of its rounding residue.
+    if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+    return text;
+  };
   std::vector<Row> rows = {
       {"permanent sliding (mm)", [&](const RunSummary& r) { return number(1e3 * r.summary.permanent_sliding, "{:.3f}"); }},
       {"peak |sliding| (mm)", [&](const RunSummary& r) { return number(1e3 * r.summary.max_abs_sliding, "{:.3f}"); }},

@@ -77,6 +77,15 @@ TEST_F(Cli, RunWritesCsvAndJsonPerEngineWithTheDocumentedColumns) {
   for (const auto& entry : fs::directory_iterator(out)) EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos);
 }
 
+TEST_F(Cli, TheSummaryTablePrintsNoNegativeZero) {
+  // The fixed base's newmark energies are rounding residues of either sign (~1e-17 J): the table
+  // shows 0.000, not -0.000.
+  const auto run = RunSlidelab("run " + Study("fixed") + " --engines newmark --out " + (dir_ / "out").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("energy_input (J)"), std::string::npos);
+  EXPECT_EQ(run.output.find("-0.000"), std::string::npos) << run.output;
+}
+
 TEST_F(Cli, ASavedResultsScenarioLoadsBackAndRerunsTheSame) {
   const std::string out = (dir_ / "out").string();
   ASSERT_EQ(RunSlidelab("run " + Study("free") + " --set excitation.duration=2 --engines coupled --out " + out).exit_code, 0);
