@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "cli/batch_runner.h"
-#include "core/memory_reuse.h"
 #include "core/modal_sliding_kernel.h"
 #include "core/record_reader.h"
 #include "core/rigid_block_kernel.h"
@@ -104,18 +103,24 @@ BENCHMARK(BM_ParseColumn)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_ParseAt2)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_ParseKnet)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
+// 2,000 generated records of 9,000 samples (PGA 0.3 g, dt 0.01 s) end to end, made once.
+const std::vector<double>& EighteenMillionSamples() {
+  static const std::vector<double> all = [] {
+    std::vector<double> samples;
+    samples.reserve(18'000'000);
+    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+      const std::vector<double> one = Motion(seed, 9000, 0.01);
+      samples.insert(samples.end(), one.begin(), one.end());
+    }
+    return samples;
+  }();
+  return all;
+}
+
 // 18 million samples: 2,000 records of 9,000 (PGA 0.3 g), end to end as one record, two-way, at
 // ky = range(0) / 100 g.
 void BM_NewmarkKernel18M(benchmark::State& state) {
-  static const std::vector<double> record = [] {
-    std::vector<double> all;
-    all.reserve(18'000'000);
-    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
-      const std::vector<double> one = Motion(seed, 9000, 0.01);
-      all.insert(all.end(), one.begin(), one.end());
-    }
-    return all;
-  }();
+  const std::vector<double>& record = EighteenMillionSamples();
   RigidBlockParameters block;
   const double ky_g = static_cast<double>(state.range(0)) / 100.0;
   block.static_limit = ky_g * kStandardGravity;
@@ -133,15 +138,7 @@ BENCHMARK(BM_NewmarkKernel18M)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMilli
 // The one-mode kernels over the same 18 million samples, on the slope of the 3-engine suite below
 // (H 20 m, Vs 300 m/s, 5 %), downslope-only, ky = range(1) / 100 g; range(0) 0 decoupled, 1 coupled.
 void BM_ModalKernel18M(benchmark::State& state) {
-  static const std::vector<double> record = [] {
-    std::vector<double> all;
-    all.reserve(18'000'000);
-    for (std::uint64_t seed = 0; seed < 2000; ++seed) {
-      const std::vector<double> one = Motion(seed, 9000, 0.01);
-      all.insert(all.end(), one.begin(), one.end());
-    }
-    return all;
-  }();
+  const std::vector<double>& record = EighteenMillionSamples();
   ModalSlidingParameters slope;
   slope.formulation = state.range(0) == 0 ? ModalFormulation::kDecoupled : ModalFormulation::kCoupled;
   slope.omega = 2.0 * std::numbers::pi / (4.0 * 20.0 / 300.0);
@@ -225,14 +222,3 @@ BENCHMARK(BM_Batch)->Args({2000, 1})->Args({20, 3})->Args({200, 3})->Args({2000,
 
 }  // namespace
 }  // namespace slidelab
-
-// As the slidelab program runs (core/memory_reuse.h): one run's freed channels are reused by the
-// next, so the loop measures the solver, not the kernel's page faults.
-int main(int argc, char** argv) {
-  slidelab::KeepFreedMemoryForReuse();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <vector>
 
-#include "core/memory_reuse.h"
 #include "core/rigid_block_kernel.h"
 #include "core/scenario_loader.h"
 #include "engines/engine_registry.h"
@@ -71,14 +70,3 @@ BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond)->ComputeStatis
 
 }  // namespace
 }  // namespace slidelab
-
-// As the slidelab program runs (core/memory_reuse.h): one run's freed channels are reused by the
-// next, so the loop measures the solver, not the kernel's page faults.
-int main(int argc, char** argv) {
-  slidelab::KeepFreedMemoryForReuse();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -199,6 +199,13 @@ inline std::complex<double> Times(std::complex<double> a, std::complex<double> b
 
 // Re(a b) without forming the complex product.
 inline double RealOfProduct(std::complex<double> a, std::complex<double> b) { return a.real() * b.real() - a.imag() * b.imag(); }
+
+// A mode's rate y' = lambda y + b f, written out (as Times) so that the compiler keeps it in
+// registers.
+inline std::complex<double> ModalRate(std::complex<double> lambda, std::complex<double> y, std::complex<double> b,
+                                      double f) {
+  return {RealOfProduct(lambda, y) + b.real() * f, lambda.real() * y.imag() + lambda.imag() * y.real() + b.imag() * f};
+}
 }  // namespace
 
 double LinearResponse::Project(const Eigen::RowVectorXcd& row, const ComplexVector& y) const {
@@ -216,8 +223,7 @@ double LinearResponse::ProjectRate(const Eigen::RowVectorXcd& row, const Complex
   const std::complex<double>* l = lambda_.data();
   const std::complex<double>* b = forcing_modal_.data();
   for (int j = 0; j < row.size(); ++j) {
-    const std::complex<double> rate(RealOfProduct(l[j], yp[j]) + b[j].real() * f,
-                                    l[j].real() * yp[j].imag() + l[j].imag() * yp[j].real() + b[j].imag() * f);
+    const std::complex<double> rate = ModalRate(l[j], yp[j], b[j], f);
     sum += RealOfProduct(r[j], rate);
   }
   return sum;
@@ -241,8 +247,7 @@ void LinearResponse::ProjectRates(const Eigen::RowVectorXcd& row, const ComplexV
   const std::complex<double>* l = lambda_.data();
   const std::complex<double>* b = forcing_modal_.data();
   for (int j = 0; j < row.size(); ++j) {
-    const std::complex<double> rate(RealOfProduct(l[j], yp[j]) + b[j].real() * f,
-                                    l[j].real() * yp[j].imag() + l[j].imag() * yp[j].real() + b[j].imag() * f);
+    const std::complex<double> rate = ModalRate(l[j], yp[j], b[j], f);
     sum += RealOfProduct(r[j], rate);
     second_sum += RealOfProduct(r[j], Times(l[j], rate) + b[j] * f_rate);
   }
