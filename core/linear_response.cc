@@ -231,12 +231,9 @@ double LinearResponse::ProjectRate(const Eigen::RowVectorXcd& row, const Complex
 
 double LinearResponse::ProjectSecondRate(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f,
                                          double f_rate) const {
-  double sum = 0.0;
-  for (int j = 0; j < row.size(); ++j) {
-    const Complex rate = lambda_[j] * y[j] + forcing_modal_[j] * f;
-    sum += (row[j] * (lambda_[j] * rate + forcing_modal_[j] * f_rate)).real();
-  }
-  return sum;
+  double rate = 0.0, second_rate = 0.0;
+  ProjectRates(row, y, f, f_rate, &rate, &second_rate);
+  return second_rate;
 }
 
 void LinearResponse::ProjectRates(const Eigen::RowVectorXcd& row, const ComplexVector& y, double f, double f_rate,
