@@ -80,6 +80,11 @@ Result SlammerFlexible(const std::string& formulation, const Scenario& scenario)
     const double q = out.modal_disp[k];
     const double qv = in_record ? out.modal_vel[k] : 0.0, qa = in_record ? out.modal_acc[k] : 0.0;
     const double s = sample.sliding_disp, sv = sample.sliding_vel;
+    // SLAMMER reports |s| (its store and its result, Coupled.java and Decoupled.java): its coupled
+    // s ends below 0 when a slip's first trapezoid step turns back (s' < 0, the stop split skipped
+    // at dd = 0), which downslope-only forbids. The sliding columns keep its convention; the
+    // energies use s itself.
+    sample.sliding_disp = std::abs(s);
     // Total momentum of block and mode: M_t (a_g + s'') + L q'' = F + M_t g_x (for decoupled, the
     // block's M_t (a_eq + s'') with a_eq = a_g + (L / M_t) q'', the same expression).
     sample.friction_force = mode.total_mass * (sample.table_acc + sample.sliding_acc) + mode.participation * qa -
