@@ -29,12 +29,14 @@ LoadedRecord LoadRecord(const RecordSource& source) {
         GenerateStochasticMotion(ParseStochasticSpec(source.text.substr(std::string("stochastic:").size()), "record '" + source.text + "'"));
     loaded.acceleration = motion.acceleration;
     loaded.dt = motion.dt;
+    loaded.units = RecordUnits::kMetersPerSecondSquared;  // generated in m/s^2
   } else {
     RecordSamples samples = ReadRecord(source.path, source.format, source.dt);
     RecordUnits units = source.units.value_or(samples.units.value_or(RecordUnits::kG));
     if (samples.units && source.units && *samples.units != *source.units) {
       throw InputError(source.path + ": column 'units' disagrees with the units the record file states");
     }
+    loaded.units = units;
     const double to_si = RecordUnitsToSi(units);
     for (double& value : samples.values) value *= to_si;
     loaded.acceleration = std::move(samples.values);
@@ -89,6 +91,7 @@ void RunNewmarkKernel(const RigidBlockParameters& block, const std::vector<doubl
   row->permanent_sliding = summary.permanent;
   row->max_sliding = summary.max_abs;
   row->status = "ok";
+  row->path = "kernel";
   row->message = summary.came_to_rest ? "newmark kernel" : "newmark kernel; still sliding at the end (gravity beats friction)";
 }
 
@@ -99,6 +102,7 @@ void RunModalKernel(const std::vector<double>& acceleration, double dt, const Mo
   row->permanent_sliding = summary.permanent;
   row->max_sliding = summary.max_abs;
   row->status = "ok";
+  row->path = "kernel";
   row->message = summary.ended_sticking ? name : name + "; still sliding at the end of the tail";
 }
 
@@ -156,7 +160,8 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       }
       loaded = &LoadScenarioOnce(overrides, context);
     }
-    const double factor = batch_case.scale * (batch_case.polarity == Polarity::kInverse ? -1.0 : 1.0);
+    const double factor = batch_case.scale * PolaritySign(batch_case.polarity, batch_case.engine);
+    row.scheme = loaded->simulation.scheme == IntegrationScheme::kSlammer ? "slammer" : "exact";
     row.ky_g = batch_case.ky_g ? *batch_case.ky_g : loaded->rigid_yield_acceleration() / kStandardGravity;
     row.pga_g = record.intensity.pga * std::abs(factor) / kStandardGravity;
     row.pgv = record.intensity.pgv * std::abs(factor);
@@ -177,11 +182,12 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
     } else {
       // Made shared, so the Result shares it instead of copying the record once more.
       const auto scenario = std::make_shared<Scenario>(*loaded);
-      scenario->name = batch_case.id + (batch_case.polarity == Polarity::kInverse ? "-inverse" : "");
+      row.path = "engine";
+      scenario->name = batch_case.id + (batch_case.polarity == Polarity::kNormal ? std::string()
+                                                                                 : "-" + std::string(PolarityName(batch_case.polarity)));
       Excitation& excitation = scenario->excitation;
-      const RecordExcitation* base_record = loaded->excitation.record();
       RecordExcitation& case_record = excitation.motion.emplace<RecordExcitation>();
-      if (base_record) case_record.units = base_record->units;  // a record base keeps its units key
+      case_record.units = record.units;  // the row's (or its file's), never the base scenario's
       case_record.file = batch_case.record.text;
       case_record.path = batch_case.record.path;
       case_record.format = batch_case.record.format;

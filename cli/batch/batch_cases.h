@@ -56,6 +56,7 @@ class OnceCache {
 struct LoadedRecord {
   std::vector<double> acceleration;  // m/s^2
   double dt = 0.0;                   // s
+  RecordUnits units = RecordUnits::kG;  // what the file's values were read as (the row's, or the file's)
   RecordIntensity intensity;         // of `acceleration`
 };
 

@@ -49,7 +49,30 @@ bool ValidId(const std::string& id) {
 
 }  // namespace
 
-const char* PolarityName(Polarity polarity) { return polarity == Polarity::kNormal ? "normal" : "inverse"; }
+const char* PolarityName(Polarity polarity) {
+  switch (polarity) {
+    case Polarity::kNormal: return "normal";
+    case Polarity::kInverse: return "inverse";
+    case Polarity::kSlammerNormal: return "slammer-normal";
+    case Polarity::kSlammerInverse: return "slammer-inverse";
+  }
+  return "normal";
+}
+
+double PolaritySign(Polarity polarity, const std::string& engine) {
+  // SLAMMER (ResultsPanel.java) passes the record times +1 ("normal") or -1 ("inverse") to all its
+  // routines, but RigidBlock takes a positive value as driving the block downslope (slidelab's
+  // -a_g) while Decoupled and Coupled take it as the base's acceleration a_g. Checked by running
+  // SLAMMER's own classes (tests/engines/native/slammer_reference_test.cc).
+  const double slammer_normal = engine == "newmark" ? -1.0 : 1.0;
+  switch (polarity) {
+    case Polarity::kNormal: return 1.0;
+    case Polarity::kInverse: return -1.0;
+    case Polarity::kSlammerNormal: return slammer_normal;
+    case Polarity::kSlammerInverse: return -slammer_normal;
+  }
+  return 1.0;
+}
 
 std::string RecordSource::cache_key() const {
   std::ostringstream key;
@@ -200,7 +223,15 @@ Manifest ParseManifest(const std::string& text, const std::string& path) {
       if (polarity.empty() || polarity == "normal") polarities = {Polarity::kNormal};
       else if (polarity == "inverse") polarities = {Polarity::kInverse};
       else if (polarity == "both") polarities = {Polarity::kNormal, Polarity::kInverse};
-      else Reject("polarity", "must be normal, inverse or both", polarity);
+      else if (polarity == "slammer-normal") polarities = {Polarity::kSlammerNormal};
+      else if (polarity == "slammer-inverse") polarities = {Polarity::kSlammerInverse};
+      else if (polarity == "slammer-both") polarities = {Polarity::kSlammerNormal, Polarity::kSlammerInverse};
+      else Reject("polarity", "must be normal, inverse, both, slammer-normal, slammer-inverse or slammer-both", polarity);
+      if (polarity.rfind("slammer-", 0) == 0 && base.engine != "newmark" && base.engine != "decoupled" &&
+          base.engine != "coupled") {
+        Reject("polarity", "SLAMMER's polarities are defined for its three analyses: engine newmark, decoupled or coupled, not '" +
+                               base.engine + "'", polarity);
+      }
       first_line_of_id[base.id] = line_number;
       for (Polarity p : polarities) {
         BatchCase one = base;

@@ -1,6 +1,6 @@
 #pragma once
 // The batch manifest (docs/batch.md): a CSV file, one case per row, with an id column. Parsing turns
-// each good row into one or two cases (polarity both) and each bad row into a message naming the
+// each good row into one or two cases (polarity both, slammer-both) and each bad row into a message naming the
 // manifest's file and line; a bad row never stops the others.
 
 #include <optional>
@@ -12,8 +12,14 @@
 
 namespace slidelab::cli {
 
-enum class Polarity { kNormal, kInverse };
+// normal and inverse are slidelab's sign of the record (x downslope, docs/physics.md);
+// slammer-normal and slammer-inverse are SLAMMER's columns of those names, whatever the engine
+// (SLAMMER's rigid block and its flexible routines read the record's sign oppositely).
+enum class Polarity { kNormal, kInverse, kSlammerNormal, kSlammerInverse };
 const char* PolarityName(Polarity polarity);
+// The factor the record is multiplied by for `polarity` on `engine` (newmark, decoupled or coupled
+// for the slammer ones, which the manifest checks): +1 or -1.
+double PolaritySign(Polarity polarity, const std::string& engine);
 
 // Where a case's ground motion comes from: a record file, or the stochastic generator.
 struct RecordSource {

@@ -27,10 +27,29 @@ std::string Number(double value) {
 
 }  // namespace
 
-const char* ResultsHeader() {
+const char* LegacyResultsHeader() {
   return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
          "ky_kmax,wall_time_s,status,message";
 }
+
+const char* ResultsHeader() {
+  return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
+         "ky_kmax,wall_time_s,status,message,scheme,path";
+}
+
+namespace {
+
+// A results file of the release before `scheme` and `path`: the same rows with two empty cells.
+std::string UpgradedFromLegacy(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  std::getline(in, line);
+  out = std::string(ResultsHeader()) + "\n";
+  while (std::getline(in, line)) out += line + ",,\n";
+  return out;
+}
+
+}  // namespace
 
 ResultsFile::ResultsFile(const std::string& dir) {
   std::filesystem::create_directories(dir);
@@ -40,6 +59,10 @@ ResultsFile::ResultsFile(const std::string& dir) {
     if (!text.empty() && text.back() != '\n') {
       // The row in flight when a run stopped: drop it (its case runs again).
       text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+      WriteFileAtomically(path_, text);
+    }
+    if (text.rfind(std::string(LegacyResultsHeader()) + "\n", 0) == 0) {
+      text = UpgradedFromLegacy(text);
       WriteFileAtomically(path_, text);
     }
     std::istringstream in(text);
@@ -82,7 +105,7 @@ void ResultsFile::Append(const ResultRow& row) {
   }
   line += Number(row.pga_g) + "," + Number(row.pgv) + "," + Number(row.arias) + "," + Number(row.d5_95) + "," +
           (row.ky_kmax >= 0.0 ? Number(row.ky_kmax) : std::string()) + "," + Number(row.wall_time_s) + "," +
-          row.status + "," + CsvCell(row.message) + "\n";
+          row.status + "," + CsvCell(row.message) + "," + row.scheme + "," + row.path + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   const ssize_t written = ::write(fd_, line.data(), line.size());
   if (written != static_cast<ssize_t>(line.size())) {

@@ -22,10 +22,15 @@ struct ResultRow {
   double wall_time_s = 0.0;          // s
   std::string status;                // ok | skipped | failed
   std::string message;
+  std::string scheme;                // the scenario's simulation.scheme: exact | slammer
+  std::string path;                  // what ran it: kernel | engine
 };
 
-// The header line of results.csv (without its newline).
+// The header line of results.csv (without its newline). Columns are only ever appended; a file
+// with the header before `scheme` and `path` (LegacyResultsHeader) is upgraded on resume, its
+// rows' new cells left empty.
 const char* ResultsHeader();
+const char* LegacyResultsHeader();
 
 class ResultsFile {
  public:

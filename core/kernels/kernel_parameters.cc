@@ -56,6 +56,8 @@ std::optional<ModalSlidingParameters> ModalKernelParameters(const Scenario& scen
 }
 
 KernelChoice ChooseKernel(const Scenario& scenario, Formulation formulation) {
+  // The kernels implement the exact scheme only: any other (SLAMMER's steps) runs the engine.
+  if (scenario.simulation.scheme != IntegrationScheme::kExact) return std::monostate{};
   if (formulation == Formulation::kRigid) {
     if (FreeCoulomb(scenario)) return RigidKernelParameters(scenario);
     return std::monostate{};

@@ -20,7 +20,8 @@ enum class Formulation {
 };
 
 // The kernel that solves `formulation` on `scenario`, with its parameters, or none (monostate:
-// the engine must run). The rigid block: a free interface with Coulomb friction. The one-mode
+// the engine must run). Only for simulation.scheme exact: the kernels do not implement SLAMMER's
+// steps. The rigid block: a free interface with Coulomb friction. The one-mode
 // kernels: decoupled or coupled, body.kind modal, a free interface, Coulomb friction, scheme exact,
 // an underdamped mode (coupled: also in slip).
 using KernelChoice = std::variant<std::monostate, RigidBlockParameters, ModalSlidingParameters>;

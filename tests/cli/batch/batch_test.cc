@@ -14,6 +14,7 @@
 #include "core/base/error.h"
 #include "core/base/text_split.h"
 #include "tests/support/run_command.h"
+#include "tests/support/slammer_reference.h"
 #include "tests/support/test_scenarios.h"
 #include "engines/builtin_engines.h"
 
@@ -193,6 +194,116 @@ TEST_F(Batch, TheModalKernelsAgreeWithTheirEnginesThroughTheBatch) {
     EXPECT_NEAR(row.number("ky_kmax"), fast.number("ky_kmax"), 1e-8 * row.number("ky_kmax")) << row["id"];
     EXPECT_GT(row.number("ky_kmax"), 0.0);
   }
+}
+
+// SLAMMER's slope (tests/support/slammer_reference.h) as a batch base with `scheme`.
+std::string SlammerBase(const std::string& scheme) {
+  return "name: slope\nbody: {kind: modal, height: 20, shear_wave_velocity: 200, damping: {ratio: 0.25}}\n"
+         "interface: {condition: free, sliding: downslope-only, yield_acceleration_g: 0.1}\n"
+         "excitation: {kind: pulse, amplitude: 0, length: 1}\nsimulation: {output_dt: 0.01, scheme: " + scheme + "}\n";
+}
+
+TEST_F(Batch, SlammerPolaritiesAreSlammersColumnsForEveryAnalysis) {
+  // One polarity cell, slammer-both, for the three analyses: each row must be SLAMMER's own column
+  // of that name (its rigid block and its flexible routines read the record's sign oppositely),
+  // and newmark rows with scheme slammer must run the engine (SLAMMER's steps), not the exact kernel.
+  const char* engines[] = {"newmark", "decoupled", "coupled"};
+  std::string manifest = "id,record,dt,engine,polarity,tail\n";
+  for (const auto& reference : testing::kSlammerReference) {
+    for (const char* engine : engines) {
+      manifest += std::string(reference.record) + "-" + engine + "," + Record(reference.record) + "," +
+                  std::to_string(reference.dt) + "," + engine + ",slammer-both,0\n";
+    }
+  }
+  const std::string path = Write("manifest.csv", manifest);
+  const auto run = RunSlidelab("batch " + path + " --scenario " + Write("slope.yaml", SlammerBase("slammer")) +
+                               " --out " + (dir_ / "out").string() + " --no-progress");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::map<std::string, const Row*> by_key;
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 18u);
+  for (const Row& row : rows) {
+    by_key[row["id"] + " " + row["polarity"]] = &row;
+    EXPECT_EQ(row["scheme"], "slammer");
+    EXPECT_EQ(row["path"], "engine") << row["id"] << ": no kernel implements SLAMMER's steps";
+  }
+  for (const auto& reference : testing::kSlammerReference) {
+    for (int analysis = 0; analysis < 3; ++analysis) {
+      for (int polarity = 0; polarity < 2; ++polarity) {
+        const std::string key = std::string(reference.record) + "-" + engines[analysis] +
+                                (polarity == 0 ? " slammer-normal" : " slammer-inverse");
+        const double expected = reference.displacement[analysis][polarity];
+        // results.csv prints 9 significant digits (5e-9 relative); the engines reproduce SLAMMER to
+        // 1e-9 m (slammer_reference_test.cc).
+        EXPECT_NEAR(by_key.at(key)->number("permanent_sliding_m"), expected, 1e-8 * expected + 1e-9) << key;
+      }
+    }
+  }
+}
+
+TEST_F(Batch, ResultsSayWhichSchemeAndWhichPathRanEachRow) {
+  const std::string manifest = Write("manifest.csv", "id,record,dt,engine,ky_g\n"
+      "n," + Record("Northridge1994_RRS-228") + ",0.01,newmark,0.1\n"
+      "d," + Record("Northridge1994_RRS-228") + ",0.01,decoupled,0.1\n"
+      "c," + Record("Northridge1994_RRS-228") + ",0.01,coupled,0.1\n");
+  const std::string base = Write("slope.yaml", SlammerBase("exact"));
+  ASSERT_EQ(RunSlidelab("batch " + manifest + " --scenario " + base + " --out " + (dir_ / "k").string()).exit_code, 0);
+  ASSERT_EQ(RunSlidelab("batch " + manifest + " --scenario " + base + " --series --out " + (dir_ / "e").string()).exit_code, 0);
+  for (const auto& [out, path] : {std::pair{"k", "kernel"}, std::pair{"e", "engine"}}) {
+    const std::vector<Row> rows = ReadResults(dir_ / out / "results.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    for (const Row& row : rows) {
+      EXPECT_EQ(row["scheme"], "exact");
+      EXPECT_EQ(row["path"], path) << row["id"];
+    }
+  }
+}
+
+TEST_F(Batch, AResultsFileWithoutSchemeAndPathIsUpgradedOnResume) {
+  // results.csv of the release before the scheme and path columns: its rows are kept (not run
+  // again), given empty cells, and the new rows are written under the new header.
+  const std::string manifest = Write("manifest.csv", "id,record,dt,ky_g\n"
+      "old," + Record("Northridge1994_RRS-228") + ",0.01,0.2\nnew," + Record("Northridge1994_RRS-228") + ",0.01,0.2\n");
+  fs::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "out" / "results.csv")
+      << "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
+         "ky_kmax,wall_time_s,status,message\n"
+         "old,x,newmark,normal,0.2,0.125,0.125,0.8,1.6,7.4,7,,0.001,ok,newmark kernel\n";
+  const auto run = RunSlidelab("batch " + manifest + " --out " + (dir_ / "out").string() + " --no-progress");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["id"], "old");
+  EXPECT_EQ(rows[0]["permanent_sliding_m"], "0.125");  // kept as it was, not recomputed
+  EXPECT_EQ(rows[0]["scheme"], "");
+  EXPECT_EQ(rows[1]["id"], "new");
+  EXPECT_EQ(rows[1]["path"], "kernel");
+}
+
+TEST_F(Batch, AnEngineCaseEchoesTheRowsUnitsNotTheBases) {
+  // The base reads its record in gal; the row's record is in g (the default). The series JSON must
+  // say g, or re-reading the case from its echo would divide the motion by 980.665.
+  const std::string base = Write("gal.yaml", "name: gal\nbody: {kind: rigid, base: {mass: 1, size: [1, 1, 1]}}\n"
+      "interface: {condition: free, friction: {static: 0.1}}\n"
+      "excitation: {kind: record, format: column, units: gal, dt: 0.02, file: " + Record("CapeMendocino1992_PET-000") + "}\n"
+      "simulation: {output_dt: 0.02}\n");
+  const std::string manifest = Write("manifest.csv", "id,record,dt\npet," + Record("CapeMendocino1992_PET-000") + ",0.02\n");
+  ASSERT_EQ(RunSlidelab("batch " + manifest + " --scenario " + base + " --series --out " + (dir_ / "out").string()).exit_code, 0);
+  std::ifstream in(dir_ / "out" / "series" / "pet.newmark.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"units\": \"g\""), std::string::npos) << json.substr(0, 2000);
+  EXPECT_EQ(json.find("\"units\": \"gal\""), std::string::npos);
+}
+
+TEST_F(Batch, SlammerPolaritiesNeedOneOfSlammersAnalyses) {
+  const std::string manifest = Write("manifest.csv", "id,record,dt,engine,polarity\n"
+      "x," + Record("Northridge1994_RRS-228") + ",0.01,bullet,slammer-normal\n"
+      "y," + Record("Northridge1994_RRS-228") + ",0.01,newmark,slammer-sideways\n");
+  const auto run = RunSlidelab("batch " + manifest + " --out " + (dir_ / "out").string() + " --no-progress");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("manifest.csv:2: column 'polarity'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("newmark, decoupled or coupled"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("manifest.csv:3: column 'polarity'"), std::string::npos) << run.output;
 }
 
 TEST_F(Batch, PolarityBothGivesMirrorSlidingOnAHorizontalPlane) {
