@@ -3,6 +3,7 @@
 //   build/bench/batch_bench --benchmark_filter=Parse
 //   build/bench/batch_bench --benchmark_filter=Kernel   (newmark and the one-mode kernels)
 //   build/bench/batch_bench --benchmark_filter=Batch
+//   build/bench/batch_bench --benchmark_filter=SlammerCase   (scheme slammer: summary against engine)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -13,6 +14,11 @@
 #include <vector>
 
 #include "cli/batch/batch_runner.h"
+#include "core/io/scenario_loader.h"
+#include "core/model/summary.h"
+#include "engines/api/engine_registry.h"
+#include "engines/builtin_engines.h"
+#include "engines/native/slammer_flexible_result.h"
 #include "core/kernels/modal_sliding_kernel.h"
 #include "core/io/records/record_reader.h"
 #include "core/kernels/rigid_block_kernel.h"
@@ -218,6 +224,35 @@ void BM_Batch(benchmark::State& state) {
   }
   state.counters["cases"] = static_cast<double>(records) * 3 * static_cast<double>(engines.size());
 }
+// One scheme-slammer case, decoupled (0) or coupled (1), through its summary (path 0, what the
+// batch runs) or its engine (path 1, a full Result, as before): a 9,000-sample generated record
+// (dt 0.01 s, PGA 0.3 g) on SLAMMER's slope (H 20 m, Vs 300 m/s, T = 0.27 s, 25 % total damping),
+// ky 0.1 g, downslope-only.
+void BM_SlammerCase(benchmark::State& state) {
+  const std::string engine = state.range(0) == 0 ? "decoupled" : "coupled";
+  const fs::path file = BenchDir() / "slammer_case.txt";
+  if (!fs::exists(file)) {
+    std::string text;
+    AppendValues(Motion(77, 9000, 0.01), &text, 1);
+    std::ofstream(file, std::ios::binary) << text;
+  }
+  const Scenario scenario = LoadScenarioFromText(
+      "name: slammer\nbody: {kind: modal, height: 20, shear_wave_velocity: 300, damping: {ratio: 0.25}}\n"
+      "interface: {condition: free, sliding: downslope-only, yield_acceleration_g: 0.1}\n"
+      "excitation: {kind: record, format: column, units: g, dt: 0.01, tail: 2, file: " + file.string() + "}\n"
+      "simulation: {output_dt: 0.01, scheme: slammer}\n",
+      "slammer.yaml", ".", BuiltinScenarioSections());
+  const Engine& run = EngineRegistry::Global().Get(engine);
+  for (auto _ : state) {
+    if (state.range(1) == 0) {
+      benchmark::DoNotOptimize(SummarizeSlammerFlexible(engine, scenario).permanent);
+    } else {
+      benchmark::DoNotOptimize(Summarize(run.Run(scenario)).permanent_sliding);
+    }
+  }
+}
+BENCHMARK(BM_SlammerCase)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+
 BENCHMARK(BM_Batch)->Args({2000, 1})->Args({20, 3})->Args({200, 3})->Args({2000, 3})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "core/model/summary.h"
 #include "engines/api/engine_registry.h"
 #include "engines/builtin_engines.h"
+#include "engines/native/slammer_flexible_result.h"
 
 namespace slidelab::cli {
 
@@ -207,6 +208,21 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       }
       try {
         const Engine& engine = EngineRegistry::Global().Get(batch_case.engine);
+        // SLAMMER's decoupled and coupled steps summarized without the engine's Result (rows,
+        // energies): the same scheme on the same inputs, where the engine would run it.
+        if (!context->series && scenario->simulation.scheme == IntegrationScheme::kSlammer && formulation &&
+            *formulation != Formulation::kRigid && !engine.CannotRun(*scenario)) {
+          const SlammerFlexibleSummary summary = SummarizeSlammerFlexible(batch_case.engine, *scenario);
+          const std::string name = "slammer " + batch_case.engine + " kernel";
+          row.permanent_sliding = summary.permanent;
+          row.max_sliding = summary.max_abs;
+          row.status = "ok";
+          row.path = "kernel";
+          row.message = summary.ended_sticking ? name : name + "; still sliding at the end of the record";
+          row.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          outcome.row = row;
+          return outcome;
+        }
         const Result result = engine.Run(scenario);
         const Summary summary = Summarize(result);
         row.permanent_sliding = summary.permanent_sliding;

@@ -1,5 +1,6 @@
 #include "engines/native/slammer_flexible_result.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -42,20 +43,39 @@ ModeConstants Mode(const Scenario& scenario) {
 
 }  // namespace
 
-Result SlammerFlexible(const std::string& formulation, const Scenario& scenario) {
-  const bool coupled = formulation == "coupled";
-  const RecordExcitation& record = *scenario.excitation.record();  // SlammerSchemeCannotRun checked it
-  const double dt = record.sample_dt;
+SlammerFlexibleInput SlammerFlexibleInputFor(const Scenario& scenario, std::span<const double> table_acceleration,
+                                             double dt) {
   const bool fixed = scenario.interface.condition == InterfaceCondition::kFixed;
-  const double gx = scenario.gravity_along_plane();
-  const ModeConstants mode = Mode(scenario);
-
   SlammerFlexibleInput input;
-  input.table_acceleration = record.acceleration;  // a_g, scale applied: SLAMMER's ain * scal * g
+  input.table_acceleration = table_acceleration;  // a_g, scale applied: SLAMMER's ain * scal * g
   input.dt = dt;
   input.yield_acceleration = fixed ? std::numeric_limits<double>::infinity() : scenario.rigid_yield_acceleration();
   input.period = ModalBodyProperties(scenario.body).period_s;
   input.damping_ratio = scenario.body.damping.ratio;
+  return input;
+}
+
+SlammerFlexibleSummary SummarizeSlammerFlexible(const std::string& formulation, const Scenario& scenario) {
+  const RecordExcitation& record = *scenario.excitation.record();  // SlammerFlexibleCannotRun checked it
+  const SlammerFlexibleInput input = SlammerFlexibleInputFor(scenario, record.acceleration, record.sample_dt);
+  const SlammerFlexibleOutput out = formulation == "coupled" ? SlammerCoupledScheme(input) : SlammerDecoupledScheme(input);
+  SlammerFlexibleSummary summary;
+  for (double s : out.sliding) summary.max_abs = std::max(summary.max_abs, std::abs(s));
+  summary.permanent = std::abs(out.sliding.back());
+  // SlammerFlexible's tail rows rest (s' = 0); without a tail its last row is the last sample's.
+  const bool has_tail = SampledRowCount(scenario, record.sample_dt) > out.sliding.size();
+  summary.ended_sticking = has_tail || out.sliding_vel.back() == 0.0;
+  return summary;
+}
+
+Result SlammerFlexible(const std::string& formulation, const Scenario& scenario) {
+  const bool coupled = formulation == "coupled";
+  const RecordExcitation& record = *scenario.excitation.record();  // SlammerSchemeCannotRun checked it
+  const double dt = record.sample_dt;
+  const double gx = scenario.gravity_along_plane();
+  const ModeConstants mode = Mode(scenario);
+
+  const SlammerFlexibleInput input = SlammerFlexibleInputFor(scenario, record.acceleration, dt);
   const SlammerFlexibleOutput out = coupled ? SlammerCoupledScheme(input) : SlammerDecoupledScheme(input);
 
   Result result = MakeResult(formulation, scenario);

@@ -206,7 +206,8 @@ std::string SlammerBase(const std::string& scheme) {
 TEST_F(Batch, SlammerPolaritiesAreSlammersColumnsForEveryAnalysis) {
   // One polarity cell, slammer-both, for the three analyses: each row must be SLAMMER's own column
   // of that name (its rigid block and its flexible routines read the record's sign oppositely),
-  // and newmark rows with scheme slammer must run the engine (SLAMMER's steps), not the exact kernel.
+  // and newmark rows with scheme slammer must run the engine (SLAMMER's steps), not the exact kernel;
+  // decoupled and coupled rows run SLAMMER's steps summarized (the slammer kernels).
   const char* engines[] = {"newmark", "decoupled", "coupled"};
   std::string manifest = "id,record,dt,engine,polarity,tail\n";
   for (const auto& reference : testing::kSlammerReference) {
@@ -225,7 +226,9 @@ TEST_F(Batch, SlammerPolaritiesAreSlammersColumnsForEveryAnalysis) {
   for (const Row& row : rows) {
     by_key[row["id"] + " " + row["polarity"]] = &row;
     EXPECT_EQ(row["scheme"], "slammer");
-    EXPECT_EQ(row["path"], "engine") << row["id"] << ": no kernel implements SLAMMER's steps";
+    const bool newmark = row["engine"] == "newmark";
+    EXPECT_EQ(row["path"], newmark ? "engine" : "kernel") << row["id"] << ": the exact rigid-block kernel is not SLAMMER's";
+    if (!newmark) EXPECT_EQ(row["message"], "slammer " + row["engine"] + " kernel");
   }
   for (const auto& reference : testing::kSlammerReference) {
     for (int analysis = 0; analysis < 3; ++analysis) {
@@ -238,6 +241,41 @@ TEST_F(Batch, SlammerPolaritiesAreSlammersColumnsForEveryAnalysis) {
         EXPECT_NEAR(by_key.at(key)->number("permanent_sliding_m"), expected, 1e-8 * expected + 1e-9) << key;
       }
     }
+  }
+}
+
+TEST_F(Batch, TheSlammerKernelsAreTheirEnginesThroughTheBatch) {
+  // Without --series decoupled and coupled rows with scheme slammer run SLAMMER's steps summarized,
+  // with it their engines (a full Result): the same numbers, both polarities, with a tail and without.
+  std::string manifest = "id,record,dt,engine,polarity,tail\n";
+  for (const char* engine : {"decoupled", "coupled"}) {
+    for (const char* tail : {"0", "2"}) {
+      manifest += std::string("rrs-") + engine + "-" + tail + "," + Record("Northridge1994_RRS-228") + ",0.01," + engine +
+                  ",slammer-both," + tail + "\n";
+    }
+  }
+  const std::string path = Write("manifest.csv", manifest);
+  const std::string base = Write("slope.yaml", SlammerBase("slammer"));
+  ASSERT_EQ(RunSlidelab("batch " + path + " --scenario " + base + " --out " + (dir_ / "k").string()).exit_code, 0);
+  ASSERT_EQ(RunSlidelab("batch " + path + " --scenario " + base + " --series --out " + (dir_ / "e").string()).exit_code, 0);
+  std::map<std::string, const Row*> kernel_rows;
+  const auto kernel = ReadResults(dir_ / "k" / "results.csv");
+  const auto engine = ReadResults(dir_ / "e" / "results.csv");
+  ASSERT_EQ(kernel.size(), 8u);
+  ASSERT_EQ(engine.size(), 8u);
+  for (const Row& row : kernel) {
+    kernel_rows[row["id"] + row["polarity"]] = &row;
+    EXPECT_EQ(row["path"], "kernel");
+  }
+  for (const Row& row : engine) {
+    EXPECT_EQ(row["path"], "engine");
+    const Row& fast = *kernel_rows.at(row["id"] + row["polarity"]);
+    // The same scheme on the same inputs (equal to 1e-11 m, slammer_reference_test.cc), printed to 9 digits.
+    EXPECT_EQ(row["permanent_sliding_m"], fast["permanent_sliding_m"]) << row["id"];
+    EXPECT_EQ(row["max_sliding_m"], fast["max_sliding_m"]) << row["id"];
+    EXPECT_EQ(row["ky_kmax"], fast["ky_kmax"]) << row["id"];
+    EXPECT_EQ(row["message"].find("still sliding") == std::string::npos,
+              fast["message"].find("still sliding") == std::string::npos) << row["id"];
   }
 }
 

@@ -12,6 +12,7 @@
 #include "core/model/summary.h"
 #include "engines/api/engine_registry.h"
 #include "engines/builtin_engines.h"
+#include "engines/native/slammer_flexible_result.h"
 #include "tests/support/slammer_reference.h"
 #include "tests/support/test_scenarios.h"
 
@@ -62,6 +63,24 @@ TEST(SlammerReference, EveryAnalysisAndPolarityReproducesSlammersOwnNumbers) {
       const double other = Permanent(engine, SlammerSlope(file, reference.dt, -SlammerNormalScale(engine)));
       EXPECT_GT(std::abs(other - reference.displacement[analysis][0]), 0.04 * reference.displacement[analysis][0])
           << reference.record << " " << engine;
+    }
+  }
+}
+
+TEST(SlammerReference, TheSummaryOfSlammersStepsIsItsEnginesSummary) {
+  // The batch's slammer kernels (SummarizeSlammerFlexible, no Result) against the engines' Summary,
+  // both signs, on the three records: the same scheme on the same inputs, so equal but for the
+  // order of a max (bar 1e-11 m, the batch's one-mode kernels' figure).
+  for (const auto& reference : kSlammerReference) {
+    for (const char* engine : {"decoupled", "coupled"}) {
+      for (double scale : {1.0, -1.0}) {
+        const Scenario scenario = SlammerSlope(testing::RecordPath(reference.record), reference.dt, scale);
+        const Summary full = Summarize(EngineRegistry::Global().Get(engine).Run(scenario));
+        const SlammerFlexibleSummary fast = SummarizeSlammerFlexible(engine, scenario);
+        EXPECT_NEAR(fast.permanent, full.permanent_sliding, 1e-11) << reference.record << " " << engine;
+        EXPECT_NEAR(fast.max_abs, full.max_abs_sliding, 1e-11) << reference.record << " " << engine;
+        EXPECT_EQ(fast.ended_sticking, full.ended_sticking) << reference.record << " " << engine;
+      }
     }
   }
 }
