@@ -11,6 +11,6 @@ excitation:                 # replaced by each row's record; here so that `slide
   format: column
   units: g
   dt: 0.02                  # s, from data/records/index.csv
-  scale: -1                 # SLAMMER's convention: positive values slide downslope (docs/physics.md, Signs)
+  scale: -1                 # SLAMMER's rigid-block convention: positive values slide downslope (docs/physics.md, Signs)
   tail: 5                   # s of rest
 simulation: {output_dt: 0.02}
