@@ -100,6 +100,23 @@ TEST(RenderCommand, NameNamesTheOutput) {
   EXPECT_THAT(help.output, ::testing::HasSubstr("--unset"));
 }
 
+// OSMesa (and the libLLVM it needs, ~0.1 s to load) is opened only when render makes a context: the
+// dynamic loader's own log (LD_DEBUG=files names every object it loads, dlopen'ed ones included)
+// shows it for a still and never for a verb that draws nothing.
+TEST(RenderCommand, OnlyRenderLoadsOsMesa) {
+  const Outcome check = Slidelab("LD_DEBUG=files", "check " + kFree);
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_THAT(check.output, ::testing::HasSubstr("libyaml-cpp")) << "the loader's log is read";
+  EXPECT_THAT(check.output, ::testing::Not(::testing::HasSubstr("libOSMesa")));
+  EXPECT_THAT(check.output, ::testing::Not(::testing::HasSubstr("libLLVM")));
+  const Outcome version = Slidelab("LD_DEBUG=files", "--version");
+  EXPECT_THAT(version.output, ::testing::Not(::testing::HasSubstr("libOSMesa")));
+  const Outcome still = Slidelab("LD_DEBUG=files", "render " + kFree + kShort + " --engines coupled --size 320x180 --still 1 "
+                                                   "--out " + Fresh("loaded").string());
+  ASSERT_EQ(still.exit_code, 0) << still.output;
+  EXPECT_THAT(still.output, ::testing::HasSubstr("libOSMesa"));
+}
+
 TEST(RenderCommand, BadSizeExitsTwo) {
   const Outcome run = Slidelab("", "render " + kFree + " --size 1280by720");
   EXPECT_EQ(run.exit_code, 2) << run.output;
