@@ -59,7 +59,7 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
   // Stage and framing shared by all tiles, so that they compare at one scale.
   double max_sliding = 0, max_table = 0, max_sliding_mm = 0;
   Stage stage;
-  WorldBox box{Eigen::Vector3d(INFINITY, INFINITY, INFINITY), Eigen::Vector3d(-INFINITY, -INFINITY, -INFINITY)};
+  std::vector<WorldBox> reaches;  // each body's reach over the whole run, in its plane's frame
   for (const Result* result : results) {
     for (double s : result->column("sliding_disp")) max_sliding_mm = std::max(max_sliding_mm, 1000 * std::abs(s));
   }
@@ -78,30 +78,45 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
     stage.table_length = std::max(stage.table_length, own.table_length);
     stage.table_width = std::max(stage.table_width, own.table_width);
     stage.foundation_length = std::max(stage.foundation_length, own.foundation_length);
-    // The body's reach over the whole run, plates included.
+    stage.table_thickness = std::max(stage.table_thickness, own.table_thickness);
+    stage.foundation_height = std::max(stage.foundation_height, own.foundation_height);
+    // The body's reach over the whole run, plates (or a modal body's top) included.
     const Scenario& scenario = *result.scenario;
-    double top = BaseTopZ(scenario);
+    const double half_length = BodyLength(scenario) / 2;
+    WorldBox reach{Eigen::Vector3d(INFINITY, 0, 0), Eigen::Vector3d(-INFINITY, 0, BodyTopZ(scenario))};
     for (std::size_t r = 0; r < time.size(); r += 5) {
       const BodyPose pose = samplers_[i].At(time[r]);
-      box.lo.x() = std::min(box.lo.x(), pose.base_x - scenario.body.base.size[0] / 2);
-      box.hi.x() = std::max(box.hi.x(), pose.base_x + scenario.body.base.size[0] / 2);
+      reach.lo.x() = std::min(reach.lo.x(), pose.base_x - half_length);
+      reach.hi.x() = std::max(reach.hi.x(), pose.base_x + half_length);
       for (std::size_t p = 0; p < pose.plate_x.size(); ++p) {
-        const double plate_radius = scenario.body.plates[p].radius;
-        box.lo.x() = std::min(box.lo.x(), pose.plate_x[p] - plate_radius);
-        box.hi.x() = std::max(box.hi.x(), pose.plate_x[p] + plate_radius);
+        const double half = scenario.body.kind == BodyKind::kModal ? half_length : scenario.body.plates[p].radius;
+        reach.lo.x() = std::min(reach.lo.x(), pose.plate_x[p] - half);
+        reach.hi.x() = std::max(reach.hi.x(), pose.plate_x[p] + half);
       }
     }
-    const std::size_t plates = scenario.body.kind == BodyKind::kLumped ? scenario.body.plates.size() : 0;
-    for (std::size_t p = 0; p < plates; ++p) {
-      top = std::max(top, PlateCentreZ(scenario, static_cast<int>(p)) + scenario.body.plates[p].thickness / 2);
-    }
-    box.hi.z() = std::max(box.hi.z(), top);
+    reaches.push_back(reach);
   }
-  box.lo.x() = std::min(box.lo.x(), -stage.foundation_length / 2);
-  box.hi.x() = std::max(box.hi.x(), stage.foundation_length / 2);
-  box.lo.y() = -stage.table_width / 2 - 0.05;
-  box.hi.y() = stage.table_width / 2 + 0.05;
-  box.lo.z() = stage.ground_z();
+  // Everything over the whole run in world coordinates: each tile's stage and body, turned by its
+  // incline.
+  WorldBox box{Eigen::Vector3d(INFINITY, INFINITY, INFINITY), Eigen::Vector3d(-INFINITY, -INFINITY, -INFINITY)};
+  for (int i = 0; i < n; ++i) {
+    Stage own = stage;
+    own.incline_rad = results[i]->scenario->incline_rad();
+    WorldBox reach = reaches[i];
+    reach.lo.x() = std::min(reach.lo.x(), -stage.foundation_length / 2);
+    reach.hi.x() = std::max(reach.hi.x(), stage.foundation_length / 2);
+    reach.lo.y() = -stage.table_width / 2 - 0.05;
+    reach.hi.y() = stage.table_width / 2 + 0.05;
+    reach.lo.z() = -stage.table_thickness;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(c & 1 ? reach.hi.x() : reach.lo.x(), c & 2 ? reach.hi.y() : reach.lo.y(),
+                                   c & 4 ? reach.hi.z() : reach.lo.z());
+      const Eigen::Vector3d world = own.ToWorld(corner);
+      box.lo = box.lo.cwiseMin(world);
+      box.hi = box.hi.cwiseMax(world);
+    }
+    box.lo.z() = std::min(box.lo.z(), own.ground_z());
+  }
 
   const int line_height = (Overlay::TextHeight(text_scale_) * 4) / 3 + 2;
   const int margin = 8;
@@ -118,6 +133,7 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
     const double text_bottom_ndc = 1.0 - 2.0 * (tile.text_area.y + tile.text_area.height + margin) / tile_height;
     tile.camera = FitCamera(box, double(tile_width) / tile_height, {-0.94, chart_top_ndc, 0.94, text_bottom_ndc});
     tile.stage = stage;
+    tile.stage.incline_rad = results[i]->scenario->incline_rad();
     // Rods drawn at least about 1.5 pixels across, whatever their scale.
     const double metres_per_pixel = (box.hi.z() - box.lo.z()) / ((text_bottom_ndc - chart_top_ndc) / 2 * tile_height);
     tile.stage.min_rod_radius = 0.75 * metres_per_pixel;

@@ -26,7 +26,7 @@ PoseSampler::PoseSampler(const Result& result, double exaggeration)
       sticking_(Channel(result, "sticking")),
       exaggeration_(exaggeration) {
   if (time_->size() < 2) throw InputError("the result of engine " + result.engine + " has fewer than two rows");
-  const int plates = result.scenario->body.kind == BodyKind::kLumped ? static_cast<int>(result.scenario->body.plates.size()) : 0;
+  const int plates = result.scenario->body.node_count();  // a modal body's top is plate1
   for (int i = 1; i <= plates; ++i) plate_disp_.push_back(Channel(result, "plate" + std::to_string(i) + "_disp"));
 }
 

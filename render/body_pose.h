@@ -1,7 +1,7 @@
 #pragma once
 // Where everything is at time t, from one Result's channels, interpolated linearly between samples:
 // the table at table_disp, the base at table_disp + X sliding_disp, plate i at the base plus
-// X plate<i>_disp (X the exaggeration factor; 1 draws to scale).
+// X plate<i>_disp (X the exaggeration factor; 1 draws to scale). A modal body's top is its plate 1.
 
 #include <string>
 #include <vector>

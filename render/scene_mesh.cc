@@ -35,15 +35,46 @@ void Quad(std::vector<Vertex>* out, const Vec3& a, const Vec3& b, const Vec3& c,
   Push(out, d, n, color);
 }
 
+// A quad lit by the normal of its plane (a, b, d counter-clockwise seen from outside).
+void FlatQuad(std::vector<Vertex>* out, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Color& color) {
+  Quad(out, a, b, c, d, (b - a).cross(d - a).normalized(), color);
+}
+
+// Faces of a hexahedron, to draw all or some of them.
+enum Face : unsigned { kTop = 1, kBottom = 2, kFront = 4, kBack = 8, kLow = 16, kHigh = 32, kAllFaces = 63 };
+
+// A hexahedron from its corners P(i, j, k) (i: low/high x, j: front/back y, k: bottom/top z), the
+// corners of a box or of one it has been sheared or turned into.
+template <typename Corner>
+void Hexahedron(std::vector<Vertex>* out, const Corner& P, const Color& color, unsigned faces = kAllFaces) {
+  if (faces & kTop) FlatQuad(out, P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), P(0, 1, 1), color);
+  if (faces & kBottom) FlatQuad(out, P(0, 1, 0), P(1, 1, 0), P(1, 0, 0), P(0, 0, 0), color);
+  if (faces & kFront) FlatQuad(out, P(0, 0, 0), P(1, 0, 0), P(1, 0, 1), P(0, 0, 1), color);  // -y
+  if (faces & kBack) FlatQuad(out, P(1, 1, 0), P(0, 1, 0), P(0, 1, 1), P(1, 1, 1), color);   // +y
+  if (faces & kLow) FlatQuad(out, P(0, 1, 0), P(0, 0, 0), P(0, 0, 1), P(0, 1, 1), color);    // -x
+  if (faces & kHigh) FlatQuad(out, P(1, 0, 0), P(1, 1, 0), P(1, 1, 1), P(1, 0, 1), color);   // +x
+}
+
 // An axis-aligned box from its low and high corners.
 void Box(std::vector<Vertex>* out, const Vec3& lo, const Vec3& hi, const Color& color) {
-  const auto P = [&](int i, int j, int k) { return Vec3(i ? hi.x() : lo.x(), j ? hi.y() : lo.y(), k ? hi.z() : lo.z()); };
-  Quad(out, P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), P(0, 1, 1), Vec3(0, 0, 1), color);   // top
-  Quad(out, P(0, 1, 0), P(1, 1, 0), P(1, 0, 0), P(0, 0, 0), Vec3(0, 0, -1), color);  // bottom
-  Quad(out, P(0, 0, 0), P(1, 0, 0), P(1, 0, 1), P(0, 0, 1), Vec3(0, -1, 0), color);  // front (-y)
-  Quad(out, P(1, 1, 0), P(0, 1, 0), P(0, 1, 1), P(1, 1, 1), Vec3(0, 1, 0), color);   // back
-  Quad(out, P(0, 1, 0), P(0, 0, 0), P(0, 0, 1), P(0, 1, 1), Vec3(-1, 0, 0), color);  // -x
-  Quad(out, P(1, 0, 0), P(1, 1, 0), P(1, 1, 1), P(1, 0, 1), Vec3(1, 0, 0), color);   // +x
+  Hexahedron(out, [&](int i, int j, int k) { return Vec3(i ? hi.x() : lo.x(), j ? hi.y() : lo.y(), k ? hi.z() : lo.z()); },
+             color);
+}
+
+// A modal body: a block of the drawn length and width, `height` high, centred at x = base_x at its
+// bottom, each section shifted along x by the mode shape for a top shift `top`; a stack of slabs,
+// only its outer faces drawn.
+void ShearBlock(std::vector<Vertex>* out, const Scenario& scenario, double base_x, double top, const Color& color) {
+  constexpr int kSlabs = 16;
+  const double length = BodyLength(scenario), width = BodyWidth(scenario), height = BodyTopZ(scenario);
+  for (int slab = 0; slab < kSlabs; ++slab) {
+    const double z[2] = {height * slab / kSlabs, height * (slab + 1) / kSlabs};
+    const auto P = [&](int i, int j, int k) {
+      return Vec3(base_x + ModalShift(scenario, z[k], top) + (i ? length / 2 : -length / 2), j ? width / 2 : -width / 2, z[k]);
+    };
+    const unsigned caps = (slab == 0 ? kBottom : 0u) | (slab == kSlabs - 1 ? kTop : 0u);
+    Hexahedron(out, P, color, kFront | kBack | kLow | kHigh | caps);
+  }
 }
 
 // A disc (short vertical cylinder) centred at `centre`.
@@ -108,19 +139,57 @@ int PlateCount(const Scenario& scenario) {
 
 double BaseTopZ(const Scenario& scenario) { return scenario.body.base.size[2]; }
 
+double BodyLength(const Scenario& scenario) {
+  return scenario.body.kind == BodyKind::kModal ? kModalLengthOverHeight * scenario.body.height : scenario.body.base.size[0];
+}
+
+double BodyWidth(const Scenario& scenario) {
+  return scenario.body.kind == BodyKind::kModal ? scenario.body.height : scenario.body.base.size[1];
+}
+
+double BodyTopZ(const Scenario& scenario) {
+  if (scenario.body.kind == BodyKind::kModal) return scenario.body.height;
+  double top = BaseTopZ(scenario);
+  for (int i = 0; i < PlateCount(scenario); ++i) {
+    top = std::max(top, PlateCentreZ(scenario, i) + scenario.body.plates[i].thickness / 2);
+  }
+  return top;
+}
+
+double ModalShift(const Scenario& scenario, double z, double top) {
+  return top * std::sin(std::numbers::pi * z / (2 * scenario.body.height));
+}
+
+double Stage::ground_z() const {
+  // The foundation's top runs under the table's bottom; its downslope end is its lowest point.
+  return -foundation_length / 2 * std::sin(incline_rad) - table_thickness * std::cos(incline_rad) - foundation_height;
+}
+
+Eigen::Vector3d Stage::ToWorld(const Eigen::Vector3d& p) const {
+  // Turned about y so that +x (downslope) points down to the right: x' = (cos, 0, -sin).
+  const double c = std::cos(incline_rad), s = std::sin(incline_rad);
+  return {c * p.x() + s * p.z(), p.y(), -s * p.x() + c * p.z()};
+}
+
 double PlateCentreZ(const Scenario& scenario, int plate) {
   return BaseTopZ(scenario) + scenario.body.plates[plate].height;
 }
 
 Stage LayOutStage(const Scenario& scenario, double max_sliding, double max_table) {
-  const auto& size = scenario.body.base.size;
+  const double length = BodyLength(scenario);
   double max_radius = 0.0;
   for (const auto& plate : scenario.body.plates) max_radius = std::max(max_radius, plate.radius);
   Stage stage;
   // The table is long enough for the body to slide on and keeps a margin on either side.
-  stage.table_length = std::max(1.6 * size[0], size[0] + 2 * max_sliding + 0.3);
-  stage.table_width = std::max(size[1], 2 * max_radius) + 0.3;
+  stage.table_length = std::max(1.6 * length, length + 2 * max_sliding + 0.3);
+  stage.table_width = std::max(BodyWidth(scenario), 2 * max_radius) + 0.3;
   stage.foundation_length = stage.table_length + 2 * max_table;
+  if (scenario.body.kind == BodyKind::kModal) {
+    // A sliding mass metres high: the ground under it drawn in proportion, not as a lab table.
+    stage.table_thickness = std::max(stage.table_thickness, 0.04 * scenario.body.height);
+    stage.foundation_height = std::max(stage.foundation_height, 0.08 * scenario.body.height);
+  }
+  stage.incline_rad = scenario.incline_rad();
   return stage;
 }
 
@@ -129,6 +198,10 @@ void AppendScene(const Scenario& scenario, const Stage& stage, const BodyPose& p
   // is hidden before it is shaded, which is most of the cost on a software rasterizer.
   const auto& size = scenario.body.base.size;
   const int plates = PlateCount(scenario);
+  const std::size_t first = out->size();  // from here on, built in the plane's frame
+  if (scenario.body.kind == BodyKind::kModal) {
+    ShearBlock(out, scenario, pose.base_x, pose.plate_x.at(0) - pose.base_x, Palette::kSoil);
+  }
   if (plates > 0) {
     for (int i = plates - 1; i >= 0; --i) {
       const Plate& plate = scenario.body.plates[i];
@@ -149,15 +222,33 @@ void AppendScene(const Scenario& scenario, const Stage& stage, const BodyPose& p
       Tube(out, curve, pose.base_x, y, BaseTopZ(scenario), radius, Palette::kRod);
     }
   }
-  Box(out, Vec3(pose.base_x - size[0] / 2, -size[1] / 2, 0.0), Vec3(pose.base_x + size[0] / 2, size[1] / 2, size[2]),
-      Palette::kBase);
+  if (scenario.body.kind != BodyKind::kModal) {
+    Box(out, Vec3(pose.base_x - size[0] / 2, -size[1] / 2, 0.0), Vec3(pose.base_x + size[0] / 2, size[1] / 2, size[2]),
+        Palette::kBase);
+  }
   const double tw = stage.table_width / 2;
   Box(out, Vec3(pose.table_x - stage.table_length / 2, -tw, -stage.table_thickness),
       Vec3(pose.table_x + stage.table_length / 2, tw, 0.0), Palette::kTable);
+  if (stage.incline_rad != 0.0) {
+    for (std::size_t v = first; v < out->size(); ++v) {
+      Vertex& vertex = (*out)[v];
+      const Vec3 p = stage.ToWorld(Vec3(vertex.position[0], vertex.position[1], vertex.position[2]));
+      const Vec3 n = stage.ToWorld(Vec3(vertex.normal[0], vertex.normal[1], vertex.normal[2]));
+      for (int a = 0; a < 3; ++a) {
+        vertex.position[a] = static_cast<float>(p[a]);
+        vertex.normal[a] = static_cast<float>(n[a]);
+      }
+    }
+  }
+  // The foundation: its top under the table along the plane, its bottom on the level ground (a
+  // box when level, a wedge on an incline).
   const double ground_z = stage.ground_z();
   const double fw = stage.table_width / 2 + 0.05;
-  Box(out, Vec3(-stage.foundation_length / 2, -fw, ground_z), Vec3(stage.foundation_length / 2, fw, -stage.table_thickness),
-      Palette::kFoundation);
+  Hexahedron(out, [&](int i, int j, int k) {
+    const Vec3 top = stage.ToWorld(Vec3(i ? stage.foundation_length / 2 : -stage.foundation_length / 2, 0.0,
+                                        -stage.table_thickness));
+    return Vec3(top.x(), j ? fw : -fw, k ? top.z() : ground_z);
+  }, Palette::kFoundation);
   // The ground is not drawn: FrameRenderer clears to its lit colour (a level plane under one
   // directional light has one colour).
 }
