@@ -1,5 +1,5 @@
 // Drawing and reading back one frame of the reference study (fixed and free side by side), with
-// and without multisampling; composing the scene alone. Target (issue 6): 1280x720 without
+// and without multisampling (llvmpipe runs 2 samples as 4); composing the scene alone. Target (issue 6): 1280x720 without
 // multisampling at 60 frames/s or more. Run: build/bench/render_frame_bench
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -65,6 +65,7 @@ void DrawAndReadBack(benchmark::State& state, int samples) {
 }
 
 void BM_Frame1280x720_NoMultisampling(benchmark::State& state) { DrawAndReadBack(state, 1); }
+void BM_Frame1280x720_Msaa2(benchmark::State& state) { DrawAndReadBack(state, 2); }
 void BM_Frame1280x720_Msaa4(benchmark::State& state) { DrawAndReadBack(state, 4); }
 
 void BM_ComposeScene(benchmark::State& state) {
@@ -79,6 +80,7 @@ void BM_ComposeScene(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Frame1280x720_NoMultisampling)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Frame1280x720_Msaa2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame1280x720_Msaa4)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ComposeScene)->Unit(benchmark::kMicrosecond);
 

@@ -1,5 +1,7 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <stdexcept>
@@ -172,23 +174,57 @@ void FrameRenderer::CreateFontTexture() {
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
+namespace {
+
+// The pixels (GL convention: origin at the frame's bottom left) a tile's scene covers: the bounds
+// of its projected vertices, widened by 2 pixels for the anti-aliased edges and clipped to the
+// tile. The whole tile when a vertex lies behind the camera.
+PixelRect SceneRect(const TileDrawList& tile, int frame_height) {
+  const PixelRect& v = tile.viewport;
+  const PixelRect whole{v.x, frame_height - v.y - v.height, v.width, v.height};
+  if (tile.scene.empty()) return {whole.x, whole.y, 0, 0};
+  const Eigen::Matrix4f m = tile.camera.view_projection.cast<float>();
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (const Vertex& vertex : tile.scene) {
+    const Eigen::Vector4f clip = m * Eigen::Vector4f(vertex.position[0], vertex.position[1], vertex.position[2], 1.0f);
+    if (!(clip.w() > 1e-6f)) return whole;
+    const float x = clip.x() / clip.w(), y = clip.y() / clip.w();
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  const auto clamp = [](float p, int lo, int hi) { return std::clamp(static_cast<int>(std::floor(p)), lo, hi); };
+  const int left = clamp(whole.x + (x0 + 1) / 2 * whole.width - 2, whole.x, whole.x + whole.width);
+  const int right = clamp(whole.x + (x1 + 1) / 2 * whole.width + 3, whole.x, whole.x + whole.width);
+  const int bottom = clamp(whole.y + (y0 + 1) / 2 * whole.height - 2, whole.y, whole.y + whole.height);
+  const int top = clamp(whole.y + (y1 + 1) / 2 * whole.height + 3, whole.y, whole.y + whole.height);
+  return {left, bottom, right - left, top - bottom};
+}
+
+}  // namespace
+
 void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  gl_.Viewport(0, 0, width_, height_);
-  gl_.Disable(GL_SCISSOR_TEST);
-  // The level ground is the clear colour (lit as the shader would light it): it covers most of the
-  // frame, and shading it would be most of the frame's cost on a software rasterizer.
+  // The whole frame starts as the level ground, the clear colour (lit as the shader would light
+  // it): it covers most of the frame, and shading it would be most of the frame's cost on a
+  // software rasterizer. It is cleared single-sampled; only the pixels each tile's scene covers go
+  // through the multisampled target (its clear and resolve cost per pixel, four samples each), and
+  // the overlays, flat and anti-aliased by their own shader, are drawn single-sampled after the
+  // resolve.
   const auto ground = Lighting::LitColor(Palette::kGround, {0.0f, 0.0f, 1.0f});
   gl_.ClearColor(ground[0], ground[1], ground[2], 1.0f);
-  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  gl_.Viewport(0, 0, width_, height_);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.Clear(samples_ > 1 ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // All tiles' triangles in one buffer upload, then one draw call per tile.
   std::vector<Vertex> scene;
   std::vector<OverlayVertex> overlay;
+  std::vector<PixelRect> scene_rects;
   for (const auto& tile : tiles) {
     scene.insert(scene.end(), tile.scene.begin(), tile.scene.end());
     overlay.insert(overlay.end(), tile.overlay.vertices().begin(), tile.overlay.vertices().end());
+    scene_rects.push_back(SceneRect(tile, height_));
   }
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.Disable(GL_BLEND);
@@ -198,17 +234,34 @@ void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
   gl_.BufferData(GL_ARRAY_BUFFER, scene.size() * sizeof(Vertex), scene.data(), GL_STREAM_DRAW);
   gl_.Enable(GL_SCISSOR_TEST);
   GLint first = 0;
-  for (const auto& tile : tiles) {
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const TileDrawList& tile = tiles[i];
     const PixelRect& r = tile.viewport;
-    gl_.Viewport(r.x, height_ - r.y - r.height, r.width, r.height);
-    gl_.Scissor(r.x, height_ - r.y - r.height, r.width, r.height);
-    const Eigen::Matrix4f view_projection = tile.camera.view_projection.cast<float>();
-    gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, view_projection.data());
-    gl_.Uniform3f(scene_eye_, float(tile.camera.eye.x()), float(tile.camera.eye.y()), float(tile.camera.eye.z()));
-    gl_.DrawArrays(GL_TRIANGLES, first, static_cast<GLsizei>(tile.scene.size()));
-    first += static_cast<GLint>(tile.scene.size());
+    const PixelRect& s = scene_rects[i];
+    const auto count = static_cast<GLsizei>(tile.scene.size());
+    if (s.width > 0 && s.height > 0) {
+      gl_.Viewport(r.x, height_ - r.y - r.height, r.width, r.height);
+      gl_.Scissor(s.x, s.y, s.width, s.height);
+      if (samples_ > 1) gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      const Eigen::Matrix4f view_projection = tile.camera.view_projection.cast<float>();
+      gl_.UniformMatrix4fv(scene_view_projection_, 1, GL_FALSE, view_projection.data());
+      gl_.Uniform3f(scene_eye_, float(tile.camera.eye.x()), float(tile.camera.eye.y()), float(tile.camera.eye.z()));
+      gl_.DrawArrays(GL_TRIANGLES, first, count);
+    }
+    first += count;
+  }
+  gl_.Disable(GL_SCISSOR_TEST);
+  if (samples_ > 1) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    for (const PixelRect& s : scene_rects) {
+      if (s.width <= 0 || s.height <= 0) continue;
+      gl_.BlitFramebuffer(s.x, s.y, s.x + s.width, s.y + s.height, s.x, s.y, s.x + s.width, s.y + s.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
   }
 
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Enable(GL_BLEND);
   gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -219,6 +272,7 @@ void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
   gl_.BindVertexArray(overlay_vao_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
   gl_.BufferData(GL_ARRAY_BUFFER, overlay.size() * sizeof(OverlayVertex), overlay.data(), GL_STREAM_DRAW);
+  gl_.Enable(GL_SCISSOR_TEST);
   first = 0;
   for (const auto& tile : tiles) {
     const PixelRect& r = tile.viewport;
@@ -231,12 +285,6 @@ void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
   }
   gl_.BindVertexArray(0);
   gl_.Disable(GL_SCISSOR_TEST);
-
-  if (samples_ > 1) {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
   CheckGlError(gl_, "drawing a frame");
 }
 

@@ -19,11 +19,15 @@ void Overlay::Fill(const PixelRect& rect, const Rgba& color) {
 void Overlay::Line(double x0, double y0, double x1, double y1, double width, const Rgba& color) {
   const double dx = x1 - x0, dy = y1 - y0, length = std::hypot(dx, dy);
   if (length == 0) return;
-  const double nx = -dy / length * width / 2, ny = dx / length * width / 2;
-  const OverlayVertex a{float(x0 + nx), float(y0 + ny), -1, -1, {color[0], color[1], color[2], color[3]}};
-  const OverlayVertex b{float(x1 + nx), float(y1 + ny), -1, -1, {color[0], color[1], color[2], color[3]}};
-  const OverlayVertex c{float(x1 - nx), float(y1 - ny), -1, -1, {color[0], color[1], color[2], color[3]}};
-  const OverlayVertex d{float(x0 - nx), float(y0 - ny), -1, -1, {color[0], color[1], color[2], color[3]}};
+  // Widened by a pixel each side; the shader fades the fringe by the distance from the centre line
+  // (v, pixels), which anti-aliases the line without multisampling. u encodes the half width.
+  const double half = width / 2, reach = half + 1.0;
+  const double nx = -dy / length * reach, ny = dx / length * reach;
+  const float u = static_cast<float>(-2.0 - half), out = static_cast<float>(reach);
+  const OverlayVertex a{float(x0 + nx), float(y0 + ny), u, out, {color[0], color[1], color[2], color[3]}};
+  const OverlayVertex b{float(x1 + nx), float(y1 + ny), u, out, {color[0], color[1], color[2], color[3]}};
+  const OverlayVertex c{float(x1 - nx), float(y1 - ny), u, -out, {color[0], color[1], color[2], color[3]}};
+  const OverlayVertex d{float(x0 - nx), float(y0 - ny), u, -out, {color[0], color[1], color[2], color[3]}};
   vertices_.insert(vertices_.end(), {a, b, c, a, c, d});
 }
 

@@ -17,7 +17,8 @@ struct PixelRect {
 
 struct OverlayVertex {
   float x, y;        // pixels in the tile
-  float u, v;        // font atlas coordinates; u < 0 for an untextured fill
+  float u, v;        // font atlas coordinates; u = -1 for a fill; for a line u = -2 - half width
+                     // and v the distance from its centre line (pixels), for its anti-aliased edge
   float color[4];
 };
 

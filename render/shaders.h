@@ -58,7 +58,9 @@ in vec4 tint;
 uniform sampler2D font;
 out vec4 frag_color;
 void main() {
-  float coverage = atlas_uv.x < 0.0 ? 1.0 : texture(font, atlas_uv).r;
+  float coverage = atlas_uv.x >= 0.0 ? texture(font, atlas_uv).r
+                 : atlas_uv.x > -1.5 ? 1.0
+                 : clamp(-atlas_uv.x - 1.5 - abs(atlas_uv.y), 0.0, 1.0);  // a line: half width + 0.5 - distance
   frag_color = vec4(tint.rgb, tint.a * coverage);
 }
 )";

@@ -318,5 +318,33 @@ TEST(RenderScene, ModalRunDrawsTheSlidingMass) {
       << "pixel (" << pixel.x() << ", " << pixel.y() << ") is " << int(rgb[0]) << "," << int(rgb[1]) << "," << int(rgb[2]);
 }
 
+// The overlays are drawn single-sampled after the scene's multisampled pixels are resolved, and a
+// line anti-aliases its own edge: across a straight line of width w at angle a, a column's summed
+// coverage is w / cos(a) (the integral of its linear edge ramp), where an aliased line's would be a
+// whole number of pixels.
+TEST(RenderScene, OverlayLinesAreAntiAliasedWithoutMultisampling) {
+  const int width = 200, height = 100;
+  FrameRenderer renderer(TestContext(), width, height, 4);
+  std::vector<TileDrawList> tiles(1);
+  tiles[0].viewport = {0, 0, width, height};
+  tiles[0].overlay.Fill({0, 0, width, height}, {1.0f, 1.0f, 1.0f, 1.0f});
+  const double x0 = 10, y0 = 40, x1 = 190, y1 = 60, line_width = 1.6;
+  tiles[0].overlay.Line(x0, y0, x1, y1, line_width, {0.0f, 0.0f, 0.0f, 1.0f});
+  renderer.Draw(tiles);
+  Image image;
+  renderer.ReadBack(&image);
+  const double expected = line_width / std::cos(std::atan2(y1 - y0, x1 - x0));
+  int fractional_columns = 0;
+  for (int x = 30; x <= 170; ++x) {
+    double coverage = 0;
+    for (int y = 0; y < height; ++y) coverage += (255.0 - image.pixel(x, y)[0]) / 255.0;
+    // 0.15 pixel: sampling the linear ramp once a pixel misses its integral by at most about a
+    // tenth of a pixel, 8-bit rounding over the ~4 pixels touched adds < 0.01.
+    EXPECT_NEAR(coverage, expected, 0.15) << "column " << x;
+    fractional_columns += std::abs(coverage - std::round(coverage)) > 0.2;
+  }
+  EXPECT_GT(fractional_columns, 50) << "partly covered pixels: the edge is anti-aliased";
+}
+
 }  // namespace
 }  // namespace slidelab::render
