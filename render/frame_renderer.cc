@@ -222,7 +222,9 @@ void FrameRenderer::Draw(const std::vector<TileDrawList>& tiles) {
   for (const auto& tile : tiles) {
     scene.insert(scene.end(), tile.scene.begin(), tile.scene.end());
     overlay.insert(overlay.end(), tile.overlay.vertices().begin(), tile.overlay.vertices().end());
-    scene_rects.push_back(SceneRect(tile, height_));
+    // Single-sampled, the bounds would save nothing: the scene goes straight to the frame.
+    const PixelRect& v = tile.viewport;
+    scene_rects.push_back(samples_ > 1 ? SceneRect(tile, height_) : PixelRect{v.x, height_ - v.y - v.height, v.width, v.height});
   }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   gl_.Enable(GL_DEPTH_TEST);
