@@ -43,8 +43,8 @@ void FlatQuad(std::vector<Vertex>* out, const Vec3& a, const Vec3& b, const Vec3
 // Faces of a hexahedron, to draw all or some of them.
 enum Face : unsigned { kTop = 1, kBottom = 2, kFront = 4, kBack = 8, kLow = 16, kHigh = 32, kAllFaces = 63 };
 
-// A hexahedron from its corners P(i, j, k) (i: low/high x, j: front/back y, k: bottom/top z), the
-// corners of a box or of one it has been sheared or turned into.
+// A hexahedron from its corners P(i, j, k) (i: low/high x, j: front/back y, k: bottom/top z): a box,
+// a sheared slab or a wedge.
 template <typename Corner>
 void Hexahedron(std::vector<Vertex>* out, const Corner& P, const Color& color, unsigned faces = kAllFaces) {
   if (faces & kTop) FlatQuad(out, P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), P(0, 1, 1), color);
