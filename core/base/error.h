@@ -32,6 +32,14 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output could not be written (disk full, I/O error): the message names the file and the OS
+// reason. Exit 4, as a failed run; a folder that cannot be written at all is found before the run
+// (InputError).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A check (compare or validate tolerance) failed.
 class CheckFailed : public std::runtime_error {
  public:

@@ -6,21 +6,14 @@
 #include <cstring>
 #include <string_view>
 
+#include "core/base/content_hash.h"
 #include "core/io/scenario_json.h"
 
 namespace slidelab {
 
 namespace {
 
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-void Mix(std::uint64_t* hash, std::string_view bytes) {
-  for (const char byte : bytes) {
-    *hash ^= static_cast<unsigned char>(byte);
-    *hash *= kFnvPrime;
-  }
-}
+void Mix(std::uint64_t* hash, std::string_view bytes) { *hash = Fnv1a(*hash, bytes); }
 
 void MixNumber(std::uint64_t* hash, double value) {
   char bytes[sizeof value];

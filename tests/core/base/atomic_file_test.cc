@@ -3,12 +3,16 @@
 #include "core/base/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "core/base/error.h"
 #include "core/base/text_file.h"
 
 namespace slidelab {
@@ -51,6 +55,45 @@ TEST_F(AtomicFileTest, AFileAnotherWriterPutAtTheTemporaryIsCommittedToo) {
   file.Commit();
   EXPECT_EQ(ReadTextFile(path, "test"), "drawn by someone else");
   EXPECT_FALSE(fs::exists(file.temporary()));
+}
+
+// A pid that certainly belonged to a process that is gone: a child that has exited and been reaped.
+pid_t DeadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST_F(AtomicFileTest, TheFirstWriteIntoAFolderRemovesTemporariesOfProcessesThatAreGone) {
+  fs::create_directories(dir_);
+  const std::string dead = (dir_ / ("a.csv.tmp-" + std::to_string(DeadPid()))).string();
+  const std::string live = (dir_ / ("b.csv.tmp-" + std::to_string(::getppid()))).string();  // our parent runs
+  const std::string other = (dir_ / "notes.tmp-draft").string();                            // not a pid
+  for (const auto& path : {dead, live, other}) std::ofstream(path) << "left";
+  WriteFileAtomically((dir_ / "c.csv").string(), "new");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_EQ(ReadTextFile((dir_ / "c.csv").string(), "test"), "new");
+}
+
+TEST_F(AtomicFileTest, ARenameThatFailsNamesTheFileAndTheOsReasonAndLeavesNoTemporary) {
+  // A folder stands where the file goes: rename(2) refuses with EISDIR.
+  const fs::path target = dir_ / "out.csv";
+  fs::create_directories(target / "inside");
+  AtomicFile file(target.string());
+  file.Write("content");
+  try {
+    file.Commit();
+    FAIL() << "no error";
+  } catch (const OutputError& error) {
+    EXPECT_EQ(std::string(error.what()), target.string() + ": cannot be renamed into place: " + std::strerror(EISDIR) +
+                                             " (" + file.temporary() + ")");
+  }
+  EXPECT_FALSE(fs::exists(file.temporary()));
+  EXPECT_TRUE(fs::is_directory(target / "inside"));
 }
 
 TEST_F(AtomicFileTest, ReadingAMissingFileNamesItAndWhatItIs) {
