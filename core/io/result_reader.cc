@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/base/content_hash.h"
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
@@ -115,12 +116,22 @@ std::vector<Event> ReadEvents(const nlohmann::json& j, const std::string& path, 
   return events;
 }
 
-void ReadCsv(const std::string& csv_path, const nlohmann::json& units, Result* result) {
+// `csv_hash` (empty: the JSON has none, written before slidelab wrote one) must match the CSV's bytes.
+void ReadCsv(const std::string& csv_path, const std::string& json_path, const std::string& csv_hash,
+             const nlohmann::json& units, Result* result) {
   std::string text;
   try {
     text = ReadTextFile(csv_path, "result CSV");
   } catch (const InputError& error) {
     throw InputError(std::string(error.what()) + " (named by the JSON's 'csv')");
+  }
+  if (!csv_hash.empty()) {
+    const std::string actual = HashHex(Fnv1a(kFnvOffset, text));
+    if (actual != csv_hash) {
+      throw InputError(csv_path + ": is not the CSV " + json_path + " was written with (its csv_hash is " + csv_hash +
+                       ", the CSV's " + actual + "): a run stopped between writing the two, or one was edited; "
+                       "run it again");
+    }
   }
   std::istringstream in(text);
   std::string line;
@@ -203,7 +214,8 @@ Result ReadResult(const std::string& json_path, const ScenarioSections& sections
   if (j.contains("settings") && j["settings"].is_object()) result.engine_info = nlohmann::ordered_json(j["settings"]);
   if (j.contains("wall_time_s") && j["wall_time_s"].is_number()) result.wall_time_s = j["wall_time_s"].get<double>();
   const nlohmann::json units = j.contains("units") ? j["units"] : nlohmann::json::object();
-  ReadCsv((folder / csv_name).string(), units, &result);
+  const std::string csv_hash = j.contains("csv_hash") ? RequiredString(j, "csv_hash", json_path, text) : "";
+  ReadCsv((folder / csv_name).string(), json_path, csv_hash, units, &result);
   // Channel docs come from the standard list when the names match it.
   const Body& body = result.scenario->body;
   const int plates = body.kind == BodyKind::kLumped ? static_cast<int>(body.plates.size()) : 0;

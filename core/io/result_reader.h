@@ -13,7 +13,8 @@ namespace slidelab {
 // Throws InputError naming the file, line and column (and the key or channel) for a file that cannot
 // be read, is not valid JSON/CSV, or does not hold a slidelab result: a missing key, an unknown event
 // kind, a row with the wrong number of fields, a field that is not a finite number, a time base that
-// does not increase.
+// does not increase, a CSV whose bytes do not match the JSON's csv_hash (a pair torn by a stop
+// between its two renames; a JSON without csv_hash, from before it was written, is read unchecked).
 Result ReadResult(const std::string& json_path, const ScenarioSections& sections);
 
 }  // namespace slidelab

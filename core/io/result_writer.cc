@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "core/base/atomic_file.h"
+#include "core/base/content_hash.h"
 #include "core/io/scenario_hash.h"
 #include "core/io/scenario_json.h"
 #include "core/base/version.h"
@@ -30,12 +32,16 @@ std::string ResultCsv(const Result& result) {
   return fmt::to_string(out);
 }
 
-nlohmann::ordered_json ResultJson(const Result& result, const Summary& summary, const std::string& csv_name) {
+std::string CsvHash(const std::string& csv_text) { return HashHex(Fnv1a(kFnvOffset, csv_text)); }
+
+nlohmann::ordered_json ResultJson(const Result& result, const Summary& summary, const std::string& csv_name,
+                                  const std::string& csv_hash) {
   nlohmann::ordered_json j;
   j["tool"] = "slidelab";
   j["version"] = SlidelabVersion();
   j["engine"] = result.engine;
   j["csv"] = csv_name;
+  if (!csv_hash.empty()) j["csv_hash"] = csv_hash;
   j["scenario"] = ScenarioToJson(*result.scenario);
   j["scenario_hash"] = ScenarioHash(*result.scenario);
   nlohmann::ordered_json units = nlohmann::ordered_json::object();
@@ -62,8 +68,25 @@ WrittenFiles WriteResult(const Result& result, const Summary& summary, const std
   WrittenFiles files;
   files.csv = (std::filesystem::path(out_dir) / (stem + ".csv")).string();
   files.json = ResultJsonPath(out_dir, result.scenario->name, result.engine);
-  WriteFileAtomically(files.csv, ResultCsv(result));
-  WriteFileAtomically(files.json, ResultJson(result, summary, stem + ".csv").dump(2) + "\n");
+  const std::string csv = ResultCsv(result);
+  const std::string json = ResultJson(result, summary, stem + ".csv", CsvHash(csv)).dump(2) + "\n";
+  // Both written and flushed before either is renamed: a full disk or a failing write replaces
+  // neither. Then the CSV, then the JSON: a stop between the renames leaves a new CSV beside the old
+  // JSON, whose csv_hash ReadResult finds does not match, so the pair is refused, never read as one.
+  AtomicFile csv_file(files.csv), json_file(files.json);
+  csv_file.Write(csv);
+  json_file.Write(json);
+  csv_file.Prepare();
+  json_file.Prepare();
+  csv_file.Commit();
+  try {
+    json_file.Commit();
+  } catch (const std::exception&) {
+    // The new CSV must not stay beside the old JSON: neither is left, and the run says why.
+    std::remove(files.csv.c_str());
+    std::remove(files.json.c_str());
+    throw;
+  }
   return files;
 }
 

@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 
 #include "core/base/error.h"
 #include "core/io/result_writer.h"
@@ -36,6 +41,21 @@ Result ShortRun() {
 
 void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The JSON made as one written before csv_hash was (its line removed), so a CSV edited by a test
+// reaches the CSV checks instead of being refused as not this JSON's.
+void DropCsvHash(const std::string& json_path) {
+  std::string text = ReadAll(json_path);
+  const std::size_t at = text.find("  \"csv_hash\"");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find('\n', at) + 1 - at);
+  WriteText(json_path, text);
 }
 
 TEST(ResultReader, ReadsBackWhatTheWriterWrote) {
@@ -124,6 +144,7 @@ TEST(ResultReader, BadCsvFieldNamesLineColumnAndChannel) {
   std::string text;
   for (const auto& line : lines) text += line + "\n";
   WriteText(files.csv, text);
+  DropCsvHash(files.json);
   EXPECT_THAT([&] { ReadResult(files.json, ScenarioSections()); },
               ::testing::ThrowsMessage<InputError>(::testing::AllOf(
                   ::testing::HasSubstr(":4:" + std::to_string(comma + 2) + ": channel table_acc must be a finite number"),
@@ -135,8 +156,45 @@ TEST(ResultReader, ShortRowIsAnError) {
   const fs::path dir = TempDir("short_row");
   const WrittenFiles files = WriteResult(written, Summarize(written), dir.string());
   std::ofstream(files.csv, std::ios::app) << "1,2,3\n";
+  DropCsvHash(files.json);
   EXPECT_THAT([&] { ReadResult(files.json, ScenarioSections()); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("the row has 3 fields")));
+}
+
+// The pair a kill between the writer's two renames leaves: the new CSV beside the old JSON. Read as
+// one result it would give the old JSON's summary with the new CSV's series; it is refused instead.
+TEST(ResultReader, ACsvFromAnotherRunThanItsJsonIsRefused) {
+  const Result written = ShortRun();
+  const fs::path old_dir = TempDir("pair_old"), new_dir = TempDir("pair_new");
+  const WrittenFiles old_files = WriteResult(written, Summarize(written), old_dir.string());
+  const Scenario other = LoadScenario(SLIDELAB_SOURCE_DIR "/scenarios/botero_romo_free.yaml", ScenarioSections(),
+                                      {{"excitation.duration", "3"}, {"excitation.tail", "0"},
+                                       {"simulation.output_dt", "0.01"}, {"interface.friction.kinetic", "0.25"}});
+  const Result rerun = EngineRegistry::Global().Get("coupled").Run(other);
+  const WrittenFiles new_files = WriteResult(rerun, Summarize(rerun), new_dir.string());
+  ASSERT_NE(ReadAll(old_files.csv), ReadAll(new_files.csv));
+  EXPECT_NO_THROW(ReadResult(old_files.json, ScenarioSections()));  // the pair as written reads
+  fs::copy_file(new_files.csv, old_files.csv, fs::copy_options::overwrite_existing);
+  EXPECT_THAT([&] { ReadResult(old_files.json, ScenarioSections()); },
+              ::testing::ThrowsMessage<InputError>(::testing::AllOf(
+                  ::testing::HasSubstr(old_files.csv + ": is not the CSV " + old_files.json + " was written with"),
+                  ::testing::HasSubstr("the CSV's " + CsvHash(ReadAll(new_files.csv))))));
+  // A JSON written before csv_hash existed is read as before, unchecked.
+  DropCsvHash(old_files.json);
+  EXPECT_NO_THROW(ReadResult(old_files.json, ScenarioSections()));
+}
+
+TEST(ResultReader, TheJsonCarriesTheHashOfItsCsvsBytes) {
+  const Result written = ShortRun();
+  const fs::path dir = TempDir("csv_hash");
+  const WrittenFiles files = WriteResult(written, Summarize(written), dir.string());
+  const nlohmann::json j = nlohmann::json::parse(ReadAll(files.json));
+  // FNV-1a of the bytes, recomputed here from its definition (offset basis and prime of FNV-1a 64).
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char byte : ReadAll(files.csv)) hash = (hash ^ byte) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  EXPECT_EQ(j.at("csv_hash").get<std::string>(), hex);
 }
 
 }  // namespace
