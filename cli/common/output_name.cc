@@ -2,6 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -39,6 +44,35 @@ void CheckOutputFolder(const std::string& out) {
   if (!existing.empty() && !std::filesystem::is_directory(existing, error)) {
     throw InputError("--out " + out + ": " + (existing == std::filesystem::path(out) ? "is a file" : existing.string() + " is a file") +
                      ", not a folder");
+  }
+  const std::string folder = existing.empty() ? "." : existing.string();
+  const bool is_out = existing == std::filesystem::path(out);
+  // A file made and removed at once tells what access() would not (a read-only mount, an ACL); a
+  // folder still to be made needs its nearest existing parent writable.
+  if (is_out) {
+    const std::string probe = (std::filesystem::path(folder) / (".slidelab-probe-" + std::to_string(::getpid()))).string();
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0) {
+      const int reason = errno;
+      if (reason != EEXIST) {
+        throw InputError("--out " + out + ": the folder cannot be written (" + std::strerror(reason) + ")");
+      }
+    } else {
+      ::close(fd);
+      ::unlink(probe.c_str());
+    }
+  } else if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw InputError("--out " + out + ": " + folder + " cannot be written, so the folder cannot be made (" +
+                     std::strerror(errno) + ")");
+  }
+}
+
+void CheckOutputTarget(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path + ": an output goes there, but it is " +
+                     (std::filesystem::is_directory(path, error) ? "a folder" : "not a regular file") +
+                     "; remove it or use another --out or --name");
   }
 }
 

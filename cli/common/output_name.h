@@ -22,8 +22,14 @@ void CheckOutputName(const std::string& name);
 void ApplyOutputName(const std::string& name, std::vector<Scenario>* scenarios);
 
 // Throws InputError when --out cannot be a folder: it, or the nearest part of it that exists, is a
-// file. Checked before anything runs (the folder itself is made when the first output is written).
+// file; or it cannot be written (a read-only folder or mount: a file cannot be made in it, or in the
+// nearest existing parent when it is still to be made). Checked before anything runs (the folder
+// itself is made when the first output is written).
 void CheckOutputFolder(const std::string& out);
+
+// Throws InputError when `path`, an output about to be written, is a folder (or anything but a
+// regular file): the rename into place would fail after the run.
+void CheckOutputTarget(const std::string& path);
 
 // Warns on stderr when `json_path` exists and its scenario_hash differs from `scenario`'s: the
 // output about to be replaced came from a different resolved scenario. Silent when the file is

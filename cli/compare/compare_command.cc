@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_settings_check.h"
 #include "cli/common/output_name.h"
 #include "cli/common/record_readout.h"
 #include "cli/compare/compare_plots.h"
@@ -96,6 +97,9 @@ int Compare(const CompareOptions& options) {
   }
   ApplyOutputName(options.name, &scenarios);
   CheckOutputFolder(options.out);
+  std::vector<const Scenario*> checked;
+  for (const auto& scenario : scenarios) checked.push_back(&scenario);
+  CheckEngineSettings(checked, engines);
   if (scenarios.size() == 2 && scenarios[0].name == scenarios[1].name) {
     throw InputError("compare: the two scenarios have the same name '" + scenarios[0].name +
                      "'; their output files would collide");

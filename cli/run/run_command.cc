@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_settings_check.h"
 #include "cli/common/output_name.h"
 #include "cli/common/record_readout.h"
 #include "cli/common/result_plot.h"
@@ -34,6 +35,17 @@ int Run(const RunOptions& options) {
   for (const auto& path : options.scenarios) loaded.push_back(LoadScenario(path, BuiltinScenarioSections(), overrides));
   ApplyOutputName(options.name, &loaded);
   CheckOutputFolder(options.out);
+  std::vector<const Scenario*> checked;
+  for (const auto& scenario : loaded) {
+    checked.push_back(&scenario);
+    for (const auto& engine_name : engines) {
+      const std::string json = ResultJsonPath(options.out, scenario.name, engine_name);
+      CheckOutputTarget(json);
+      CheckOutputTarget(json.substr(0, json.size() - 5) + ".csv");
+      if (options.plot) CheckOutputTarget(json.substr(0, json.size() - 5) + ".png");
+    }
+  }
+  CheckEngineSettings(checked, engines);
   for (const auto& scenario : loaded) {
     const std::string readout = RecordReadout(scenario);
     if (!readout.empty()) std::cerr << scenario.name << ": " << readout << "\n";
@@ -68,6 +80,10 @@ int Run(const RunOptions& options) {
         exit_code = std::max(exit_code, static_cast<int>(kExitUnsupported));
       } catch (const RunError& error) {
         std::cerr << "slidelab: run failed: " << error.what() << "\n";
+        exit_code = kExitRunFailed;
+      } catch (const OutputError& error) {
+        // Nothing of this run was left half written (WriteResult); the other runs still write theirs.
+        std::cerr << "slidelab: write failed: " << error.what() << "\n";
         exit_code = kExitRunFailed;
       }
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_settings_check.h"
 #include "cli/common/output_name.h"
 #include "cli/common/overlay_plot.h"
 #include "cli/validate/validation_report.h"
@@ -127,6 +128,9 @@ int Validate(const ValidateOptions& options) {
     input.recordings.push_back(ReadLabRecording(options.labs[i]));
     CheckChannelsAgainstBody(input.recordings.back(), input.scenarios.back());
   }
+  std::vector<const Scenario*> checked;
+  for (const auto& scenario : input.scenarios) checked.push_back(&scenario);
+  CheckEngineSettings(checked, engines);
   for (const auto& rec : input.recordings) input.processed.push_back(ProcessRecording(rec, report.processing));
   std::optional<CalibrationSetup> calibration;
   if (!options.calibration.parameters.empty()) {

@@ -12,6 +12,14 @@
 
 namespace slidelab {
 
+// A setting (engines.<name>.<key>) that cannot work with a scenario, found before any engine runs:
+// the command names the file's line for `key` (a full dotted path), the rule and the value.
+struct SettingProblem {
+  std::string key;
+  std::string rule;
+  std::string value;
+};
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -20,6 +28,10 @@ class Engine {
   // nullopt when the engine can run the scenario as given; otherwise the reason it cannot
   // (an unsupported feature is refused, never dropped silently).
   virtual std::optional<std::string> CannotRun(const Scenario& scenario) const = 0;
+  // nullopt when the engine's settings suit the scenario (none to check by default). The commands
+  // ask every requested engine before the first runs, so bad input stops them before any output is
+  // written; only asked of an engine whose CannotRun is nullopt.
+  virtual std::optional<SettingProblem> CheckSettings(const Scenario& /*scenario*/) const { return std::nullopt; }
 
   // Throws UnsupportedError with CannotRun's reason; RunError for a non-finite or runaway state
   // (the message names the time and the channel). Sets the result's wall time and attaches the

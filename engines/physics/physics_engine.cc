@@ -1,5 +1,7 @@
 #include "engines/physics/physics_engine.h"
 
+#include <sstream>
+
 #include "core/model/table_motion.h"
 #include "engines/physics/physics_capabilities.h"
 #include "engines/physics/physics_run.h"
@@ -9,6 +11,16 @@ namespace slidelab {
 std::optional<std::string> PhysicsEngine::CannotRun(const Scenario& scenario) const {
   if (auto reason = PhysicsEngineCannotRun(name(), scenario)) return reason;
   return AdapterCannotRun(scenario);
+}
+
+std::optional<SettingProblem> PhysicsEngine::CheckSettings(const Scenario& scenario) const {
+  const double step = MakeWorldFactory(scenario)->step();
+  if (auto rule = StepDoesNotDivideOutput(scenario, step)) {
+    std::ostringstream value;
+    value << step;
+    return SettingProblem{"engines." + name() + ".step", *rule, value.str()};
+  }
+  return std::nullopt;
 }
 
 Result PhysicsEngine::DoRun(const Scenario& scenario) const {

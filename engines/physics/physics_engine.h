@@ -34,6 +34,8 @@ class PhysicsWorldFactory {
 class PhysicsEngine : public Engine {
  public:
   std::optional<std::string> CannotRun(const Scenario& scenario) const final;
+  // engines.<name>.step must divide simulation.output_dt.
+  std::optional<SettingProblem> CheckSettings(const Scenario& scenario) const final;
 
  protected:
   // What this adapter refuses beyond what every physics engine does (nothing by default).

@@ -15,19 +15,25 @@ constexpr double kTableHalfLength = 50.0;  // m
 constexpr double kTableThickness = 0.1;    // m
 
 int OutputStride(const Scenario& scenario, double step, const std::string& step_key) {
-  const double ratio = scenario.simulation.output_dt / step;
-  const double whole = std::round(ratio);
-  if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * whole) {
+  if (auto rule = StepDoesNotDivideOutput(scenario, step)) {
     std::ostringstream message;
-    message << scenario.source_file << ": " << step_key << " (" << step
-            << " s) must divide simulation.output_dt (" << scenario.simulation.output_dt
-            << " s) into a whole number of engine steps";
+    message << scenario.source_file << ": " << step_key << " (" << step << " s) " << *rule;
     throw InputError(message.str());
   }
-  return static_cast<int>(whole);
+  return static_cast<int>(std::round(scenario.simulation.output_dt / step));
 }
 
 }  // namespace
+
+std::optional<std::string> StepDoesNotDivideOutput(const Scenario& scenario, double step) {
+  const double ratio = scenario.simulation.output_dt / step;
+  const double whole = std::round(ratio);
+  if (whole >= 1.0 && std::abs(ratio - whole) <= 1e-9 * whole) return std::nullopt;
+  std::ostringstream rule;
+  rule << "must divide simulation.output_dt (" << scenario.simulation.output_dt
+       << " s) into a whole number of engine steps";
+  return rule.str();
+}
 
 PhysicsPlan BuildPhysicsPlan(const Scenario& scenario, double step, const std::string& step_key) {
   PhysicsPlan plan;

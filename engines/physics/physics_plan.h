@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct PhysicsPlan {
   int output_stride = 10;      // engine steps per output row
   double end_time = 0.0;       // s
 };
+
+// nullopt when `step` (s) divides simulation.output_dt into a whole number of engine steps; otherwise
+// the rule it breaks.
+std::optional<std::string> StepDoesNotDivideOutput(const Scenario& scenario, double step);
 
 // Builds the plan for `scenario` with engine step `step` (s). `step_key` names the setting in messages.
 // Throws InputError when the step does not divide simulation.output_dt into a whole number of steps.

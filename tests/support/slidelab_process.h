@@ -19,9 +19,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
-// Runs `slidelab ARGS`, capturing its output in `log_path`.
-inline CommandResult RunSlidelab(const std::string& args, const std::string& log_path) {
-  const std::string command = std::string("'") + SLIDELAB_BINARY + "' " + args + " >'" + log_path + "' 2>&1";
+// Runs `slidelab ARGS`, capturing its output in `log_path`; `environment` ("NAME=value ...", shell
+// quoted) is set for slidelab alone.
+inline CommandResult RunSlidelab(const std::string& args, const std::string& log_path, const std::string& environment = "") {
+  const std::string command = environment + " '" + SLIDELAB_BINARY + "' " + args + " >'" + log_path + "' 2>&1";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
