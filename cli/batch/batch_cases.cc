@@ -177,7 +177,7 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
     } else {
       // Made shared, so the Result shares it instead of copying the record once more.
       const auto scenario = std::make_shared<Scenario>(*loaded);
-      scenario->name = batch_case.id + (batch_case.polarity == Polarity::kInverse ? "-inverse" : "");
+      scenario->name = batch_case.series_name();
       Excitation& excitation = scenario->excitation;
       const RecordExcitation* base_record = loaded->excitation.record();
       RecordExcitation& case_record = excitation.motion.emplace<RecordExcitation>();

@@ -61,6 +61,22 @@ std::string RecordSource::cache_key() const {
 
 std::string BatchCase::result_key() const { return id + "\t" + PolarityName(polarity); }
 
+std::string BatchCase::series_name() const { return id + (polarity == Polarity::kInverse ? "-inverse" : ""); }
+
+void CheckSeriesNames(const Manifest& manifest, const std::string& path) {
+  std::map<std::string, const BatchCase*> first;  // "<name>.<engine>" -> the case that writes it
+  for (const BatchCase& one : manifest.cases) {
+    const std::string file = one.series_name() + "." + one.engine;
+    const auto [it, added] = first.emplace(file, &one);
+    if (added) continue;
+    const BatchCase& other = *it->second;
+    throw InputError(path + ":" + std::to_string(one.line) + ": column 'id': id " + one.id + " (polarity " +
+                     PolarityName(one.polarity) + ") would write the same --series files " + file +
+                     ".csv and .json as id " + other.id + " (polarity " + PolarityName(other.polarity) + ") on line " +
+                     std::to_string(other.line) + "; rename one of them");
+  }
+}
+
 std::string CsvCell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";

@@ -41,6 +41,9 @@ struct BatchCase {
   double tail = 2.0;                // s of rest after the record
   // The key results.csv is resumed by: id and polarity.
   std::string result_key() const;
+  // The name of its --series files, DIR/series/<name>.<engine>.csv and .json: the id, "-inverse" added
+  // for the inverse polarity.
+  std::string series_name() const;
 };
 
 struct BadRow {
@@ -57,6 +60,10 @@ struct Manifest {
 // Throws InputError (file, line) when the header is unusable: no id or record column, an unknown
 // column, or no header at all; any other problem is a BadRow.
 Manifest ParseManifest(const std::string& text, const std::string& path);
+
+// Throws InputError naming both lines when two cases would write the same --series files (id `a`
+// with polarity both, and an id `a-inverse`, on one engine): one would silently replace the other.
+void CheckSeriesNames(const Manifest& manifest, const std::string& path);
 
 // Quotes a cell when it holds a comma, a quote or a newline (read back by SplitCsvLine,
 // core/base/text_split.h).

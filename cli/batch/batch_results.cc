@@ -1,6 +1,8 @@
 #include "cli/batch/batch_results.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,7 +12,7 @@
 #include <sstream>
 
 #include "cli/batch/batch_manifest.h"
-#include "core/base/atomic_file.h"
+#include "cli/common/output_name.h"
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
@@ -35,41 +37,92 @@ const char* ResultsHeader() {
 ResultsFile::ResultsFile(const std::string& dir) {
   std::filesystem::create_directories(dir);
   path_ = (std::filesystem::path(dir) / "results.csv").string();
-  if (std::filesystem::exists(path_)) {
-    std::string text = ReadTextFile(path_, "results");
-    if (!text.empty() && text.back() != '\n') {
-      // The row in flight when a run stopped: drop it (its case runs again).
-      text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
-      WriteFileAtomically(path_, text);
+  CheckOutputTarget(path_);
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError(path_ + ": cannot be opened for appending: " + std::strerror(errno));
+  // One writer at a time: two batches on one --out would interleave their rows and run every case twice.
+  // The lock goes with the descriptor, so a killed batch never leaves it held.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK) {
+      throw InputError(path_ + ": another slidelab batch is writing this file (it holds its lock); wait for it to end "
+                       "or use another --out");
     }
-    std::istringstream in(text);
-    std::string line;
-    std::size_t line_number = 0;
-    while (std::getline(in, line)) {
-      ++line_number;
-      if (line_number == 1) {
-        if (line != ResultsHeader()) {
-          throw InputError(path_ + ":1: not a slidelab batch results file (its header differs); use another --out");
-        }
-        continue;
-      }
-      const std::vector<std::string> cells = SplitCsvLine(line);
-      if (cells.size() < 4) continue;
-      done_.insert(cells[0] + "\t" + cells[3]);
-    }
+    throw OutputError(path_ + ": cannot be locked: " + std::strerror(error));
   }
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd_ < 0) throw std::runtime_error(path_ + ": cannot open for appending: " + std::strerror(errno));
-  if (::lseek(fd_, 0, SEEK_END) == 0) {
-    const std::string header = std::string(ResultsHeader()) + "\n";
-    if (::write(fd_, header.data(), header.size()) != static_cast<ssize_t>(header.size())) {
-      throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
-    }
+  try {
+    Resume();
+  } catch (...) {
+    ::close(fd_);  // the destructor does not run for a constructor that throws
+    fd_ = -1;
+    throw;
   }
 }
 
+void ResultsFile::Resume() {
+  std::string text = ReadTextFile(path_, "results");
+  // Another file's last line is never cut: its first line is checked before anything is.
+  const std::string header = std::string(ResultsHeader()) + "\n";
+  const std::size_t first_newline = text.find('\n');
+  if (first_newline == std::string::npos ? header.compare(0, text.size(), text) != 0
+                                         : text.compare(0, first_newline + 1, header) != 0) {
+    throw InputError(path_ + ":1: not a slidelab batch results file (its header differs); use another --out");
+  }
+  if (!text.empty() && text.back() != '\n') {
+    // The row in flight when a run stopped: drop it (its case runs again). Truncated in place, not
+    // replaced by a rename, so the lock stays on the file every writer opens.
+    const std::size_t newline = text.rfind('\n');
+    text.erase(newline == std::string::npos ? 0 : newline + 1);
+    if (::ftruncate(fd_, static_cast<off_t>(text.size())) != 0) {
+      throw OutputError(path_ + ": cannot drop the torn last row: " + std::strerror(errno));
+    }
+  }
+  const std::size_t columns = SplitCsvLine(ResultsHeader()).size();
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_number = 0;
+  while (std::getline(in, line)) {
+    if (++line_number == 1) continue;  // the header, checked above
+    const std::vector<std::string> cells = SplitCsvLine(line);
+    if (cells.size() != columns) {
+      // Two rows glued by a torn write of an older slidelab: resuming past it would keep it.
+      throw InputError(path_ + ":" + std::to_string(line_number) + ": the row has " + std::to_string(cells.size()) +
+                       " cells, a results row has " + std::to_string(columns) +
+                       " (rows torn by a failed write); delete that line and run again to redo its cases");
+    }
+    done_.insert(cells[0] + "\t" + cells[3]);
+  }
+  if (text.empty()) AppendWhole(header);
+}
+
 ResultsFile::~ResultsFile() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+void ResultsFile::AppendWhole(const std::string& line) {
+  if (torn_) {
+    throw OutputError(path_ + ": no more rows are appended after a row that could not be written whole (the next run "
+                      "drops it and resumes)");
+  }
+  struct stat before;
+  if (::fstat(fd_, &before) != 0) throw OutputError(path_ + ": cannot append a row: " + std::strerror(errno));
+  ssize_t written = ::write(fd_, line.data(), line.size());
+  if (written == static_cast<ssize_t>(line.size())) return;
+  int error = errno;
+  if (written >= 0) {
+    // A short write sets no errno; the rest, written once more, says why the disk took no more.
+    const std::size_t rest = line.size() - static_cast<std::size_t>(written);
+    const ssize_t more = ::write(fd_, line.data() + written, rest);
+    if (more == static_cast<ssize_t>(rest)) return;
+    error = more < 0 ? errno : ENOSPC;
+  }
+  // Nothing of the row may stay to have the next one glued to it.
+  const bool removed = ::ftruncate(fd_, before.st_size) == 0;
+  torn_ = !removed;
+  throw OutputError(path_ + ": cannot append a row: " + std::strerror(error) +
+                    (removed ? " (nothing of it was kept)" : " (its torn part stays until the next run drops it)"));
 }
 
 void ResultsFile::Append(const ResultRow& row) {
@@ -84,10 +137,7 @@ void ResultsFile::Append(const ResultRow& row) {
           (row.ky_kmax >= 0.0 ? Number(row.ky_kmax) : std::string()) + "," + Number(row.wall_time_s) + "," +
           row.status + "," + CsvCell(row.message) + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
-  const ssize_t written = ::write(fd_, line.data(), line.size());
-  if (written != static_cast<ssize_t>(line.size())) {
-    throw std::runtime_error(path_ + ": cannot append a row: " + std::strerror(errno));
-  }
+  AppendWhole(line);
   done_.insert(row.id + "\t" + row.polarity);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // DIR/results.csv of a batch: one row per finished case, appended and flushed to the operating system
 // as each case finishes, so a crash loses at most the rows in flight; a rerun skips the cases
-// already there (resume by id and polarity). Columns: docs/batch.md.
+// already there (resume by id and polarity). One batch at a time holds the file (flock); a row is
+// written whole or not at all. Columns: docs/batch.md.
 
 #include <mutex>
 #include <set>
@@ -29,8 +30,10 @@ const char* ResultsHeader();
 
 class ResultsFile {
  public:
-  // Opens (creating) DIR/results.csv. A last line without its newline (a crash mid-row) is dropped;
-  // throws InputError when the file is not a batch's results file.
+  // Opens (creating) DIR/results.csv and locks it. A last line without its newline (a crash mid-row)
+  // is dropped. Throws InputError when another batch holds the lock, when the file is not a batch's
+  // results file or holds a row of the wrong number of cells (torn); OutputError (with the OS
+  // reason) when it cannot be opened or repaired.
   explicit ResultsFile(const std::string& dir);
   ~ResultsFile();
   ResultsFile(const ResultsFile&) = delete;
@@ -39,10 +42,15 @@ class ResultsFile {
   // Keys "id\tpolarity" of the rows already in the file.
   const std::set<std::string>& done() const { return done_; }
   const std::string& path() const { return path_; }
-  // Appends one row with a single write(); safe to call from several threads.
+  // Appends one row with a single write(); safe to call from several threads. Throws OutputError
+  // with the OS reason when the row cannot be written whole; what part of it was written is cut off
+  // again (and when even that fails, no later row is appended, so the torn part stays the last line).
   void Append(const ResultRow& row);
 
  private:
+  void Resume();  // reads the rows already there (done_), drops a torn last line, writes the header
+  void AppendWhole(const std::string& line);  // under mutex_ (or before any thread)
+  bool torn_ = false;
   std::string path_;
   int fd_ = -1;
   std::set<std::string> done_;

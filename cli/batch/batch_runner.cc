@@ -10,6 +10,7 @@
 #include "cli/batch/batch_cases.h"
 #include "cli/batch/batch_manifest.h"
 #include "cli/batch/batch_results.h"
+#include "cli/common/output_name.h"
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/progress_bar.h"
@@ -36,6 +37,8 @@ int RunBatch(const BatchOptions& options) {
   // The registry is made before any thread starts (its first use registers the engines).
   EngineRegistry::Global();
   const Manifest manifest = ParseManifest(ReadTextFile(options.manifest, "manifest"), options.manifest);
+  if (options.series) CheckSeriesNames(manifest, options.manifest);
+  CheckOutputFolder(options.out);
 
   BatchContext context;
   context.out_dir = options.out;
