@@ -50,7 +50,8 @@ void CheckOutputFolder(const std::string& out) {
   // A file made and removed at once tells what access() would not (a read-only mount, an ACL); a
   // folder still to be made needs its nearest existing parent writable.
   if (is_out) {
-    const std::string probe = (std::filesystem::path(folder) / (".slidelab-probe-" + std::to_string(::getpid()))).string();
+    // Named as a temporary, so that one left by a kill right here is removed by the next write.
+    const std::string probe = (std::filesystem::path(folder) / (".slidelab-probe.tmp-" + std::to_string(::getpid()))).string();
     const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd < 0) {
       const int reason = errno;
