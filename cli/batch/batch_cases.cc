@@ -184,8 +184,7 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       // Made shared, so the Result shares it instead of copying the record once more.
       const auto scenario = std::make_shared<Scenario>(*loaded);
       row.path = "engine";
-      scenario->name = batch_case.id + (batch_case.polarity == Polarity::kNormal ? std::string()
-                                                                                 : "-" + std::string(PolarityName(batch_case.polarity)));
+      scenario->name = batch_case.series_name();
       Excitation& excitation = scenario->excitation;
       RecordExcitation& case_record = excitation.motion.emplace<RecordExcitation>();
       case_record.units = record.units;  // the row's (or its file's), never the base scenario's
