@@ -2,6 +2,7 @@
 
 #include "core/compare/compare_section.h"
 #include "engines/bullet/factory.h"
+#include "engines/mujoco/factory.h"
 #include "engines/native/native_engines.h"
 #include "engines/ode/factory.h"
 
@@ -23,6 +24,7 @@ void RegisterBuiltinEngines(EngineRegistry* registry) {
   for (auto& entry : NativeEngineEntries()) registry->Add(std::move(entry));
   registry->Add(BulletEngineEntry());
   registry->Add(OdeEngineEntry());
+  registry->Add(MujocoEngineEntry());
 }
 
 const ScenarioSections& BuiltinScenarioSections() {

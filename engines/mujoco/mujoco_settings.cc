@@ -1,0 +1,64 @@
+#include "engines/mujoco/mujoco_settings.h"
+
+#include <cmath>
+
+namespace slidelab {
+
+namespace {
+const char* const kSection = "engines.mujoco";
+}
+
+SectionSpec MujocoSection() {
+  SectionSpec spec;
+  spec.path = kSection;
+  spec.doc = "MuJoCo 2.2 (double precision) generalized coordinates on a driven table joint, soft contact, dry friction";
+  spec.options = {
+      {"step", 1e-4, "s, fixed engine step (one mj_step each, Euler integrator); must divide simulation.output_dt",
+       {}, 1e-6, 1e-2},
+      {"solver", std::string("newton"), "constraint solver (mjOption.solver): newton, cg or pgs",
+       {"newton", "cg", "pgs"}, std::nullopt, std::nullopt},
+      {"iterations", 100.0, "main constraint solver iterations per step", {}, 1.0, 10000.0},
+      {"tolerance", 1e-10, "main solver tolerance (1, relative improvement of its cost at which it stops)", {},
+       0.0, 1e-3},
+      {"noslip_iterations", 0.0, "iterations of MuJoCo's noslip post-solver (0: off). Measured on the base's dry "
+                                 "friction: off, a block below its yield does not move (1e-21 m); 10 iterations make "
+                                 "it creep (6.8e-6 m over 5 s at friction_impedance 0.9) and delay slips (2.2 ms)",
+       {}, 0.0, 10000.0},
+      {"contact_timeconst", 2e-3, "s, time constant of the contact's normal spring (solref); at least twice the "
+                                  "step, the normal force settles within a few of it", {}, 1e-5, 1.0},
+      {"friction_timeconst", 2e-4, "s, time constant of the base's dry friction (solreffriction): how fast the "
+                                   "soft friction follows the force the base needs to stick", {}, 1e-6, 1.0},
+      {"friction_impedance", 0.9, "1, impedance of the base's dry friction (solimpfriction, its dmin = dmax): "
+                                  "nearer 1 the friction is harder and a sticking base creeps less", {}, 0.0001, 0.999999},
+  };
+  return spec;
+}
+
+MujocoSettings ReadMujocoSettings(const Scenario& scenario) {
+  const SectionSpec spec = MujocoSection();
+  MujocoSettings settings;
+  settings.step = SectionNumber(scenario, spec, "step");
+  settings.solver = SectionText(scenario, spec, "solver");
+  settings.iterations = static_cast<int>(std::lround(SectionNumber(scenario, spec, "iterations")));
+  settings.tolerance = SectionNumber(scenario, spec, "tolerance");
+  settings.noslip_iterations = static_cast<int>(std::lround(SectionNumber(scenario, spec, "noslip_iterations")));
+  settings.contact_timeconst = SectionNumber(scenario, spec, "contact_timeconst");
+  settings.friction_timeconst = SectionNumber(scenario, spec, "friction_timeconst");
+  settings.friction_impedance = SectionNumber(scenario, spec, "friction_impedance");
+  return settings;
+}
+
+nlohmann::ordered_json MujocoSettingsJson(const MujocoSettings& settings) {
+  nlohmann::ordered_json json;
+  json["step_s"] = settings.step;
+  json["solver"] = settings.solver;
+  json["iterations"] = settings.iterations;
+  json["tolerance"] = settings.tolerance;
+  json["noslip_iterations"] = settings.noslip_iterations;
+  json["contact_timeconst_s"] = settings.contact_timeconst;
+  json["friction_timeconst_s"] = settings.friction_timeconst;
+  json["friction_impedance"] = settings.friction_impedance;
+  return json;
+}
+
+}  // namespace slidelab
