@@ -4,6 +4,8 @@
 // second of wall time, and the time per iteration divided by 4 is the cost per simulated second.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -42,8 +44,51 @@ void BM_FreeStudy(benchmark::State& state, const std::string& engine_name, const
 BENCHMARK_CAPTURE(BM_FreeStudy, coupled, std::string("coupled"), std::string())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, bullet, std::string("bullet"), std::string())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, ode, std::string("ode"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, mujoco, std::string("mujoco"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, mujoco_step_5e-4, std::string("mujoco"), std::string("engines.mujoco.step=5e-4"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, ode_quickstep, std::string("ode"), std::string("engines.ode.stepper=quick"))
     ->Unit(benchmark::kMillisecond);
+
+// Every engine of the registry on every agreement case (scenarios/agreement), side by side in one run:
+// the cost column of docs/engines.md's engine table. One iteration each (a case is seconds of
+// simulated motion, up to a minute of CPU for bullet on the longest record); cost_ms_per_sim_s is CPU
+// milliseconds per simulated second. A case an engine refuses (CannotRun) is reported as skipped.
+void BM_AgreementCase(benchmark::State& state, const std::string& engine_name, const std::string& file) {
+  const Engine& engine = EngineRegistry::Global().Get(engine_name);
+  const Scenario scenario = LoadScenario(file, BuiltinScenarioSections());
+  if (const auto refusal = engine.CannotRun(scenario)) {
+    state.SkipWithError(refusal->c_str());
+    return;
+  }
+  const double simulated = scenario.excitation.end_time();
+  for (auto _ : state) {
+    Result result = engine.Run(scenario);
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["cost_ms_per_sim_s"] = benchmark::Counter(
+      simulated * static_cast<double>(state.iterations()) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["simulated_s"] = simulated;
+}
+
+const bool kAgreementCasesRegistered = [] {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/agreement")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  const auto& registry = EngineRegistry::Global();
+  for (const auto& file : files) {
+    const std::string stem = std::filesystem::path(file).stem().string();
+    for (const auto& engine : registry.names()) {
+      if (!registry.compiled(engine)) continue;
+      benchmark::RegisterBenchmark(("BM_AgreementCase/" + stem + "/" + engine).c_str(), BM_AgreementCase, engine, file)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+    }
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace slidelab

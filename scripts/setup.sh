@@ -17,6 +17,7 @@ PACKAGES=(
   gnuplot-nox fonts-dejavu-core             # run --plot and compare plots (pngcairo needs a font)
   libbullet-dev                             # the bullet engine (double-precision libraries)
   libode-dev                                # the ode engine
+  libmujoco-dev                             # the mujoco engine (MuJoCo 2.2; 5 packages, 2.7 MB installed)
   libosmesa6-dev                            # off-screen rendering (render/: Mesa llvmpipe, no GPU)
   libpng-dev                                # PNG frames and stills (render/png_writer.cc)
   ffmpeg                                    # MP4 encoding

@@ -27,12 +27,12 @@ class MujocoWorldFactory : public PhysicsWorldFactory {
     nlohmann::ordered_json info;
     info["engine"] = "MuJoCo " SLIDELAB_MUJOCO_VERSION ", double precision, Euler integrator";
     info["settings"] = MujocoSettingsJson(settings_);
-    info["mapping"] = plan.fixed_base
-                          ? "base and plates in the table's body tree (welded: no joint between table and base); "
-                            "plates on slide joints along x"
-                          : "base on slide joints z then x relative to the table (rotation-free, as the native "
-                            "model); plates on slide joints along x";
-    if (plan.fixed_base) info["fixed_base"] = "the base a child body of the table, its force MuJoCo's cfrc_int";
+    info["mapping"] = "base on slide joints z then x relative to the table (rotation-free, as the native model); "
+                      "plates on slide joints along x";
+    if (plan.fixed_base) {
+      info["fixed_base"] = "the base's x joint welded by its dry friction with a 1e9 N limit (never slips); the "
+                           "weld's force is that joint's constraint force";
+    }
     info["table"] = "a body on a slide joint along x, 1e7 times the body's mass, its position and velocity set "
                     "before each step (a mocap body has no velocity in contacts), its weight along x cancelled";
     info["contact"] = "box-box, frictionless (condim 1), soft (solref time constant "
@@ -60,6 +60,15 @@ class MujocoEngine : public PhysicsEngine {
   std::string description() const override { return MujocoEngineDescription(); }
 
  protected:
+  std::optional<std::string> AdapterCannotRun(const Scenario& scenario) const override {
+    if (ReadMujocoSettings(scenario).base_rotation_free && scenario.interface.condition == InterfaceCondition::kFree) {
+      return "engines.mujoco.base_rotation free: a rocking base needs MuJoCo's frictional contact, which lifts a "
+             "sliding base off the table (on agreement_rigid_stick_slip the base lost the table on 581 of 2000 "
+             "rows); the mujoco engine models the rotation-free base only (base_rotation fixed)";
+    }
+    return std::nullopt;
+  }
+
   std::unique_ptr<PhysicsWorldFactory> MakeWorldFactory(const Scenario& scenario) const override {
     return std::make_unique<MujocoWorldFactory>(scenario);
   }

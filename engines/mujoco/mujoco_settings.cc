@@ -18,18 +18,25 @@ SectionSpec MujocoSection() {
       {"solver", std::string("newton"), "constraint solver (mjOption.solver): newton, cg or pgs",
        {"newton", "cg", "pgs"}, std::nullopt, std::nullopt},
       {"iterations", 100.0, "main constraint solver iterations per step", {}, 1.0, 10000.0},
-      {"tolerance", 1e-10, "main solver tolerance (1, relative improvement of its cost at which it stops)", {},
-       0.0, 1e-3},
+      {"tolerance", 1e-14, "main solver tolerance (1, relative improvement of its cost at which it stops). "
+                           "Measured: at 1e-10 Newton stopped short at a stick-to-slip switch, its friction and "
+                           "accelerations then disagreeing by 0.032 N (2e-4 of the force)", {}, 0.0, 1e-3},
       {"noslip_iterations", 0.0, "iterations of MuJoCo's noslip post-solver (0: off). Measured on the base's dry "
-                                 "friction: off, a block below its yield does not move (1e-21 m); 10 iterations make "
-                                 "it creep (6.8e-6 m over 5 s at friction_impedance 0.9) and delay slips (2.2 ms)",
+                                 "friction: off, a block below its yield does not move (1e-21 m in 5 s); 10 "
+                                 "iterations make it creep (6.8e-9 m, and 6.8e-6 m at friction_impedance 0.9)",
        {}, 0.0, 10000.0},
       {"contact_timeconst", 2e-3, "s, time constant of the contact's normal spring (solref); at least twice the "
                                   "step, the normal force settles within a few of it", {}, 1e-5, 1.0},
       {"friction_timeconst", 2e-4, "s, time constant of the base's dry friction (solreffriction): how fast the "
                                    "soft friction follows the force the base needs to stick", {}, 1e-6, 1.0},
-      {"friction_impedance", 0.9, "1, impedance of the base's dry friction (solimpfriction, its dmin = dmax): "
-                                  "nearer 1 the friction is harder and a sticking base creeps less", {}, 0.0001, 0.999999},
+      {"friction_impedance", 0.9999, "1, impedance of the base's dry friction (solimpfriction, its dmin = dmax): "
+                                     "nearer 1 the friction is harder and a sticking base creeps less (MuJoCo's "
+                                     "largest is 0.9999; at 0.9 the fixed study's weld gave 1.8e-6 m, at 0.9999 "
+                                     "1.8e-9 m)", {}, 0.0001, 0.9999},
+      {"base_rotation", std::string("fixed"),
+       "fixed: the base slides without rocking, as in the native formulation; free is refused (a rocking base "
+       "needs MuJoCo's frictional contact, which lifts a sliding base)", {"fixed", "free"}, std::nullopt,
+       std::nullopt},
   };
   return spec;
 }
@@ -45,6 +52,7 @@ MujocoSettings ReadMujocoSettings(const Scenario& scenario) {
   settings.contact_timeconst = SectionNumber(scenario, spec, "contact_timeconst");
   settings.friction_timeconst = SectionNumber(scenario, spec, "friction_timeconst");
   settings.friction_impedance = SectionNumber(scenario, spec, "friction_impedance");
+  settings.base_rotation_free = SectionText(scenario, spec, "base_rotation") == "free";
   return settings;
 }
 

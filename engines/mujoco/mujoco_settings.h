@@ -14,11 +14,12 @@ struct MujocoSettings {
   double step = 1e-4;               // s, one mj_step per step
   std::string solver = "newton";    // newton, cg or pgs (mjOption.solver)
   int iterations = 100;             // main solver iterations per step
-  double tolerance = 1e-10;         // main solver tolerance (relative cost improvement)
+  double tolerance = 1e-14;         // main solver tolerance (relative cost improvement)
   int noslip_iterations = 0;        // noslip post-solver iterations (measured: they make the dry friction creep)
   double contact_timeconst = 2e-3;  // s, the contact's solref time constant (its stiffness)
   double friction_timeconst = 2e-4; // s, the dry friction's solreffriction time constant
-  double friction_impedance = 0.9;  // 1, the dry friction's solimpfriction impedance (dmin = dmax)
+  double friction_impedance = 0.9999;  // 1, the dry friction's solimpfriction impedance (dmin = dmax)
+  bool base_rotation_free = false;  // asked for a rocking base: refused (MujocoEngine::AdapterCannotRun)
 };
 
 SectionSpec MujocoSection();

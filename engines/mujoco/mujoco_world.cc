@@ -25,6 +25,11 @@ constexpr double kTableMassRatio = 1e7;
 constexpr double kRestDepthMax = 1e-2;
 constexpr double kRestDepthTolerance = 1e-15;
 const char* const kModelFile = "slidelab.xml";
+// The fixed condition's weld: the base's x joint's dry friction with this limit (N), far above any
+// force the body can need, so it never slips. (A base in the table's body tree with no joint would be
+// exact, but the table's prescribed velocity changes between steps outside MuJoCo's dynamics, so
+// MuJoCo's interaction force would miss the base's share of it.)
+constexpr double kWeldFrictionLimit = 1e9;
 
 // Numbers into the XML without losing a digit.
 std::string Num(double value) {
@@ -53,10 +58,13 @@ struct MujocoWorld::Impl {
   int table_dof = 0, table_qpos = 0;
   int base_x_dof = -1, base_x_qpos = -1, base_z_qpos = -1, base_z_dof = -1;
   std::vector<int> plate_dof, plate_qpos;
-  int base_body = 0, base_geom = -1;
+  int base_geom = -1;
   double table_mass = 0.0;
   double table_pos = 0.0;     // m, the table's prescribed position now
   double normal_force = 0.0;  // N, the contact's normal force over the last step
+
+  // N, the base's dry-friction limit for coefficient mu: mu N, or the weld's in the fixed condition.
+  double FrictionLimit(double mu, double normal) const { return plan.fixed_base ? kWeldFrictionLimit : mu * normal; }
 
   Impl(const PhysicsPlan& p, const MujocoSettings& s, double table_start, double table_vel_start);
   ~Impl();
@@ -117,18 +125,14 @@ std::string MujocoWorld::Impl::Translate() const {
     << "      <joint name=\"table_x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\" armature=\"0\"/>\n"
     << "      <geom name=\"table\" type=\"box\" size=\"" << Vec(0.5 * ts[0], 0.5 * ts[1], 0.5 * ts[2])
     << "\" mass=\"" << Num(table_mass) << "\" condim=\"1\"/>\n"
-    << "      <body name=\"base\" pos=\"0 0 " << Num(0.5 * ts[2] + base_half) << "\">\n";
-  if (!plan.fixed_base) {
-    // Welded (fixed condition): no joint between table and base.
-    x << "        <joint name=\"base_z\" type=\"slide\" axis=\"0 0 1\" damping=\"0\"/>\n"
-      << "        <joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\" frictionloss=\""
-      << Num(plan.static_friction * plan.normal_force) << "\" solreffriction=\"" << Num(settings.friction_timeconst)
-      << " 1\" solimpfriction=\"" << Num(settings.friction_impedance) << " " << Num(settings.friction_impedance)
-      << " 0.001\"/>\n";
-  }
-  x << "        <geom name=\"base\" type=\"box\" size=\"" << Vec(0.5 * bs[0], 0.5 * bs[1], base_half) << "\" mass=\""
-    << Num(plan.base_mass) << "\" condim=\"1\" solref=\"" << Num(settings.contact_timeconst) << " 1\""
-    << (plan.fixed_base ? " contype=\"0\" conaffinity=\"0\"" : "") << "/>\n";
+    << "      <body name=\"base\" pos=\"0 0 " << Num(0.5 * ts[2] + base_half) << "\">\n"
+    << "        <joint name=\"base_z\" type=\"slide\" axis=\"0 0 1\" damping=\"0\"/>\n"
+    << "        <joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\" frictionloss=\""
+    << Num(FrictionLimit(plan.static_friction, plan.normal_force)) << "\" solreffriction=\""
+    << Num(settings.friction_timeconst) << " 1\" solimpfriction=\"" << Num(settings.friction_impedance) << " "
+    << Num(settings.friction_impedance) << " 0.001\"/>\n"
+    << "        <geom name=\"base\" type=\"box\" size=\"" << Vec(0.5 * bs[0], 0.5 * bs[1], base_half) << "\" mass=\""
+    << Num(plan.base_mass) << "\" condim=\"1\" solref=\"" << Num(settings.contact_timeconst) << " 1\"/>\n";
   for (int i = 0; i < plates; ++i) {
     const PlanPlate& plate = plan.plates[i];
     x << "        <body name=\"plate" << i + 1 << "\" pos=\"0 0 " << Num(base_half + plate.height) << "\">\n"
@@ -166,28 +170,21 @@ void MujocoWorld::Impl::Load(const std::string& xml) {
   const int table_joint = joint("table_x");
   table_dof = model->jnt_dofadr[table_joint];
   table_qpos = model->jnt_qposadr[table_joint];
-  if (!plan.fixed_base) {
-    base_x_dof = model->jnt_dofadr[joint("base_x")];
-    base_x_qpos = model->jnt_qposadr[joint("base_x")];
-    base_z_dof = model->jnt_dofadr[joint("base_z")];
-    base_z_qpos = model->jnt_qposadr[joint("base_z")];
-  }
+  base_x_dof = model->jnt_dofadr[joint("base_x")];
+  base_x_qpos = model->jnt_qposadr[joint("base_x")];
+  base_z_dof = model->jnt_dofadr[joint("base_z")];
+  base_z_qpos = model->jnt_qposadr[joint("base_z")];
   for (int i = 0; i < plates; ++i) {
     const int id = joint("plate" + std::to_string(i + 1) + "_x");
     plate_dof.push_back(model->jnt_dofadr[id]);
     plate_qpos.push_back(model->jnt_qposadr[id]);
   }
-  base_body = mj_name2id(model, mjOBJ_BODY, "base");
   base_geom = mj_name2id(model, mjOBJ_GEOM, "base");
 }
 
 // MuJoCo's contact is soft: the base carries its weight at a small depth. Start it there (at rest
 // along z), so the run does not begin with the base dropping onto the table.
 void MujocoWorld::Impl::Settle() {
-  if (plan.fixed_base) {
-    mj_forward(model, data);
-    return;
-  }
   double shallow = 0.0, deep = kRestDepthMax;
   auto lifts = [&](double depth) {
     data->qpos[base_z_qpos] = -depth;
@@ -206,8 +203,8 @@ void MujocoWorld::Impl::Settle() {
 
 WorldState MujocoWorld::Impl::Read() const {
   WorldState state;
-  state.base_pos = data->qpos[table_qpos] + (plan.fixed_base ? 0.0 : data->qpos[base_x_qpos]);
-  state.base_vel = data->qvel[table_dof] + (plan.fixed_base ? 0.0 : data->qvel[base_x_dof]);
+  state.base_pos = data->qpos[table_qpos] + data->qpos[base_x_qpos];
+  state.base_vel = data->qvel[table_dof] + data->qvel[base_x_dof];
   state.plate_disp.resize(plates);
   state.plate_vel.resize(plates);
   for (int i = 0; i < plates; ++i) {
@@ -230,37 +227,30 @@ WorldState MujocoWorld::Step(const StepCommand& command) {
   mjData* d = m.data;
   // The table at its position now, with the velocity that carries it to the next step's position. The
   // base's x coordinate is relative to the table: it gives back the change, so the base keeps its own
-  // velocity (only the friction drags it). The table's weight along the plane (on an incline) is
+  // velocity (only the friction, or the weld, drags it; with the base's velocity carried by the
+  // table instead, the fixed study's plates lost their forcing: plate acceleration NRMSE 0.036). The table's weight along the plane (on an incline) is
   // cancelled, so nothing but the body's reaction (1e-7 of its effect) moves it within the step.
   const double table_vel_change = command.table_vel - d->qvel[m.table_dof];
   d->qpos[m.table_qpos] = m.table_pos;
   d->qvel[m.table_dof] = command.table_vel;
-  if (!m.plan.fixed_base) d->qvel[m.base_x_dof] -= table_vel_change;
+  d->qvel[m.base_x_dof] -= table_vel_change;
   mju_zero(d->qfrc_applied, m.model->nv);
   d->qfrc_applied[m.table_dof] = -m.table_mass * m.plan.gravity[0];
   for (int i = 0; i < m.plates; ++i) d->qfrc_applied[m.plate_dof[i]] = command.plate_force[i];
-  if (!m.plan.fixed_base) m.model->dof_frictionloss[m.base_x_dof] = command.friction_coefficient * m.normal_force;
+  m.model->dof_frictionloss[m.base_x_dof] = m.FrictionLimit(command.friction_coefficient, m.normal_force);
 
   // mj_step with the Euler integrator, split so that the forces are read from the step's own solve.
   mj_forward(m.model, d);
-  double along = 0.0, normal = 0.0;
+  // The constraint forces on the base's two joints: the dry friction (or weld) along x, the contact
+  // along z.
+  const double along = d->qfrc_constraint[m.base_x_dof];
+  const double normal = d->qfrc_constraint[m.base_z_dof];
   bool touching = false;
-  if (m.plan.fixed_base) {
-    // The weld's force: the table's on the base's subtree (MuJoCo's interaction force with the parent).
-    mj_rnePostConstraint(m.model, d);
-    along = d->cfrc_int[6 * m.base_body + 3];
-    normal = d->cfrc_int[6 * m.base_body + 5];
-    touching = true;
-  } else {
-    // The constraint forces on the base's two joints: the dry friction along x, the contact along z.
-    along = d->qfrc_constraint[m.base_x_dof];
-    normal = d->qfrc_constraint[m.base_z_dof];
-    for (int c = 0; c < d->ncon; ++c) {
-      if (d->contact[c].geom1 == m.base_geom || d->contact[c].geom2 == m.base_geom) touching = true;
-    }
-    touching = touching && normal > 0.0;
-    m.normal_force = normal;
+  for (int c = 0; c < d->ncon; ++c) {
+    if (d->contact[c].geom1 == m.base_geom || d->contact[c].geom2 == m.base_geom) touching = true;
   }
+  touching = touching && normal > 0.0;
+  m.normal_force = normal;
   mj_Euler(m.model, d);
   // Land the table exactly on the prescribed position.
   m.table_pos = command.table_disp_next;

@@ -40,3 +40,6 @@ compare:
       nrmse_base_acc: 1.0e-3      # 1, of the base acceleration's range
       rms_sliding_disp: 1.0e-6    # m
     ode: *flexible_physics
+    # mujoco (step 1e-4 s, weld: the base joint's dry friction with a 1e9 N limit): measured plate
+    # NRMSE 1.9e-5, base NRMSE 2.8e-4, sliding 9.6e-10 m RMS: within the same bounds.
+    mujoco: *flexible_physics

@@ -53,3 +53,6 @@ compare:
       event_shift_max: 5.0e-4
       events_unmatched: 0   # count: every slip start and end is found, none extra
     ode: *flexible_physics
+    # mujoco (step 1e-4 s, joint dry friction): measured sliding NRMSE 7.7e-5, peak-to-peak 1.5e-4,
+    # base NRMSE 8.3e-5, plate NRMSE 4.4e-4, heat 1.5e-4, events within 0.20 ms, all matched.
+    mujoco: *flexible_physics

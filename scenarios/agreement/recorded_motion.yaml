@@ -52,3 +52,5 @@ compare:
       event_shift_max: 5.0e-4
       events_unmatched: 0   # count: every slip start and end is found, none extra
     ode: *rigid_physics
+    # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
+    mujoco: *rigid_physics

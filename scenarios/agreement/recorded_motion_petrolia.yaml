@@ -59,3 +59,5 @@ compare:
       energy_friction_rel: 2.0e-3         # 1
       event_shift_max: 5.0e-4             # s
       events_unmatched: 2                 # count: the 89 us slip above
+    # mujoco catches the short slip as ode does (all events matched, within 0.24 ms): ode's bounds.
+    mujoco: *rigid_physics

@@ -104,9 +104,20 @@ TEST_P(PhysicsCapabilities, RunExitsThreeWithTheReason) {
   std::filesystem::remove_all(folder);
 }
 
+// An engine that cannot rock its base (mujoco: docs/engines.md) must refuse it with the reason, naming
+// the key, rather than run the rotation-free base under the rocking one's name.
+bool RefusesARockingBase(const Engine& engine, const Scenario& scenario) {
+  const auto refusal = engine.CannotRun(scenario);
+  if (!refusal) return false;
+  EXPECT_NE(refusal->find("base_rotation"), std::string::npos) << *refusal;
+  EXPECT_THROW(engine.Run(scenario), UnsupportedError);
+  return true;
+}
+
 TEST_P(PhysicsCapabilities, ARockingBaseRunsAndSaysItDiffersFromTheNativeModel) {
   const Scenario scenario = LoadTestScenario(
       "scenarios/botero_romo_free.yaml", {"engines." + engine + ".base_rotation=free", "excitation.duration=2.0"});
+  if (RefusesARockingBase(Get(), scenario)) return;
   const Result result = Get().Run(scenario);
   ASSERT_TRUE(result.engine_info.contains("differs_from_native"));
   EXPECT_NE(result.engine_info["differs_from_native"].get<std::string>().find("rock"), std::string::npos);
@@ -124,6 +135,7 @@ TEST_P(PhysicsCapabilities, ARockingBaseThatCannotTipSlidesAsTheFlatOne) {
   const std::vector<std::string> first_4_s = {"excitation.duration=4.0"};
   std::vector<std::string> rocking = first_4_s;
   rocking.push_back("engines." + engine + ".base_rotation=free");
+  if (RefusesARockingBase(Get(), LoadTestScenario("scenarios/botero_romo_free.yaml", rocking))) return;
   const Result flat = Get().Run(LoadTestScenario("scenarios/botero_romo_free.yaml", first_4_s));
   const Result free = Get().Run(LoadTestScenario("scenarios/botero_romo_free.yaml", rocking));
   const auto& s_flat = flat.column("sliding_disp");

@@ -20,8 +20,14 @@ class PhysicsEnergy : public ::testing::TestWithParam<std::string> {
   const std::string engine = GetParam();
 };
 
+// J, how far the friction heat may step back over one row. Rounding (1e-9 J) for an engine whose
+// stick holds exactly; mujoco's dry friction is soft (a constraint with impedance 0.9999, MuJoCo's
+// largest): a sticking base keeps a residual slip of about 1e-8 m/s, whose work stepped back by up
+// to 1.0e-8 J per row on the slope case below (measured; docs/engines.md), against 56 J of heat: 5e-8 J.
+double HeatStepTolerance(const std::string& engine) { return engine == "mujoco" ? 5e-8 : 1e-9; }
+
 // `heats`: the interface is a sliding contact, so its work -F s' only ever heats.
-void ExpectBookkeeping(const Result& result, bool heats = true) {
+void ExpectBookkeeping(const Result& result, bool heats = true, double heat_step_tolerance = 1e-9) {
   const auto& input = result.column("energy_input");
   const auto& transmitted = result.column("energy_transmitted");
   const auto& friction = result.column("energy_friction");
@@ -30,7 +36,7 @@ void ExpectBookkeeping(const Result& result, bool heats = true) {
     ASSERT_NEAR(input[r], transmitted[r] + friction[r], 1e-9) << "t = " << result.column("time")[r];
     // J: friction only heats (-F s' >= 0); a step's rounding may not.
     if (heats && r > 0) {
-      ASSERT_GE(friction[r], friction[r - 1] - 1e-9) << "t = " << result.column("time")[r];
+      ASSERT_GE(friction[r], friction[r - 1] - heat_step_tolerance) << "t = " << result.column("time")[r];
     }
   }
 }
@@ -41,7 +47,7 @@ TEST_P(PhysicsEnergy, FlexibleBodySlidingOnASlopeBalances) {
   const Scenario scenario = LoadTestScenario("scenarios/botero_romo_free.yaml",
                                              {"interface.incline_deg=5", "excitation.duration=4.0"});
   const Result result = RunEngine(engine, scenario);
-  ExpectBookkeeping(result);
+  ExpectBookkeeping(result, true, HeatStepTolerance(engine));
   EXPECT_GT(std::abs(result.column("energy_gravity").back()), 1.0);  // J: the slope does work
   EXPECT_GT(result.column("energy_damping").back(), 0.1);             // J: the rods damp
   // Relative residual (of max |input| + friction + damping): both engines reach 8.9e-6 here (semi-implicit
@@ -74,7 +80,7 @@ TEST_P(PhysicsEnergy, RigidBlockWithStaticAndKineticFrictionBalances) {
   const Scenario scenario = LoadTestScenario("scenarios/engines/rigid_block_slides.yaml",
                                              {"interface.friction.static=0.40", "interface.friction.kinetic=0.30"});
   const Result result = RunEngine(engine, scenario);
-  ExpectBookkeeping(result);
+  ExpectBookkeeping(result, true, HeatStepTolerance(engine));
   // Relative residual: a rigid block's balance is exact to rounding in both engines (1e-14 reached).
   EXPECT_LT(RelativeEnergyResidual(result), 1e-10);
 }
