@@ -22,7 +22,7 @@ slidelab_layer(NAME base FOLDER core/base
 slidelab_generated_header(slidelab_base ${CMAKE_CURRENT_SOURCE_DIR}/base/version.h.in core/base/version.h)
 
 slidelab_layer(NAME model FOLDER core/model
-  SOURCES scenario.cc scenario_sections.cc body_model.cc table_motion.cc result.cc summary.cc
+  SOURCES scenario.cc scenario_sections.cc body_model.cc table_motion.cc result.cc summary.cc metrics_window.cc
   DEPENDS slidelab_base Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 slidelab_layer(NAME records FOLDER core/io/records
@@ -38,7 +38,7 @@ slidelab_layer(NAME motion FOLDER core/motion
   DEPENDS slidelab_model)
 
 slidelab_layer(NAME solver FOLDER core/solver
-  SOURCES sliding_solver.cc phase_dynamics.cc switch_locator.cc slip_integrator.cc linear_response.cc
+  SOURCES sliding_solver.cc phase_dynamics.cc switch_locator.cc slip_integrator.cc linear_response.cc hermite_extremum.cc
           equivalent_motion.cc
   DEPENDS slidelab_model)
 

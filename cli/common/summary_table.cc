@@ -16,6 +16,12 @@ double Lookup(const std::vector<std::pair<std::string, double>>& values, const s
   return 0.0;
 }
 
+// The peaks method in a cell: its first clause, a star when it has more (a note under the table).
+std::string PeaksCell(const std::string& method) {
+  const std::size_t clause = method.find(';');
+  return clause == std::string::npos ? method : method.substr(0, clause) + " *";
+}
+
 }  // namespace
 
 void PrintSummaryTable(const std::vector<RunSummary>& runs, std::ostream& out) {
@@ -32,6 +38,8 @@ void PrintSummaryTable(const std::vector<RunSummary>& runs, std::ostream& out) {
   };
   std::vector<Row> rows = {
       {"permanent sliding (mm)", [&](const RunSummary& r) { return number(1e3 * r.summary.permanent_sliding, "{:.3f}"); }},
+      {"peaks over", [&](const RunSummary& r) { return DescribeWindow(r.summary.window); }},
+      {"peaks taken", [&](const RunSummary& r) { return PeaksCell(r.summary.peaks_method); }},
       {"peak |sliding| (mm)", [&](const RunSummary& r) { return number(1e3 * r.summary.max_abs_sliding, "{:.3f}"); }},
       {"sliding peak-to-peak (mm)", [&](const RunSummary& r) { return number(1e3 * r.summary.sliding_peak_to_peak, "{:.3f}"); }},
       {"slip episodes", [&](const RunSummary& r) { return std::to_string(r.summary.slip_episodes); }},
@@ -75,6 +83,11 @@ void PrintSummaryTable(const std::vector<RunSummary>& runs, std::ostream& out) {
   line("scenario", [&](std::size_t c) { return runs[c].scenario; });
   line("engine", [&](std::size_t c) { return runs[c].engine; });
   for (const auto& row : rows) line(row.label, [&](std::size_t c) { return row.cell(runs[c]); });
+  for (const auto& run : runs) {
+    if (PeaksCell(run.summary.peaks_method) != run.summary.peaks_method) {
+      out << "* " << run.scenario << " / " << run.engine << ": peaks taken " << run.summary.peaks_method << "\n";
+    }
+  }
 }
 
 }  // namespace slidelab::cli

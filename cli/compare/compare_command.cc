@@ -38,6 +38,7 @@ struct CompareOptions {
   std::string out = "out";
   bool no_plots = false;
   std::string name;  // --name: the outputs' name instead of the scenario's
+  std::string window;  // --window T0,T1: the metrics' span instead of compare.window
   ScenarioOptions scenario;
 };
 
@@ -85,12 +86,14 @@ void PrintVerdicts(const CompareRun& run, const CompareFiles& files) {
 int Compare(const CompareOptions& options) {
   const std::vector<Override> overrides = ScenarioOverrides(options.scenario);
   const std::vector<std::string> engines = ParseEngineList(EngineRegistry::Global(), options.engines);
+  std::optional<MetricsWindow> window;
+  if (!options.window.empty()) window = ParseMetricsWindow(options.window, "--window");
   // Load every scenario first: bad input stops the command before anything runs or is written.
   std::vector<Scenario> scenarios;
   for (const auto& path : options.scenarios) {
     scenarios.push_back(LoadScenario(path, BuiltinScenarioSections(), overrides));
     CheckToleranceEngines(scenarios.back());
-    CheckCompareInput(EngineRegistry::Global(), scenarios.back(), options.reference);
+    CheckCompareInput(EngineRegistry::Global(), scenarios.back(), options.reference, window);
     const std::string readout = RecordReadout(scenarios.back());
     if (!readout.empty()) std::cerr << scenarios.back().name << ": " << readout << "\n";
   }
@@ -102,7 +105,7 @@ int Compare(const CompareOptions& options) {
   }
 
   std::vector<CompareRun> runs;
-  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out));
+  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out, window));
 
   const bool plots = !options.no_plots && HaveGnuplot();
   for (auto& run : runs) {
@@ -148,6 +151,9 @@ void AddCompareCommand(CLI::App& app, Action* action) {
                       "engine the others are compared against (default: the scenario's compare.reference, coupled)");
   command->add_option("--out", options->out, "output folder")->capture_default_str();
   command->add_flag("--no-plots", options->no_plots, "skip the PNG plots (gnuplot)");
+  command->add_option("--window", options->window,
+                      "T0,T1 (s): sliding peak-to-peak, channel RMS and peaks over this span only (default: the "
+                      "scenario's compare.window, else the whole run)");
   AddOutputNameOption(command, &options->name);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Compare(*options); }; });

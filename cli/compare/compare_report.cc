@@ -101,6 +101,8 @@ std::string CompareMarkdown(const CompareRun& run) {
   md << "- reference: **" << run.reference << "**; every metric is on its output time base (linear interpolation)\n";
   md << "- low-pass before the acceleration RMS: " << LowPassText(run.settings) << "\n";
   md << "- slip events match within " << Number(run.settings.event_window_s) << " s, same kind and direction\n";
+  md << "- metrics window (sliding peak-to-peak, channel RMS): " << DescribeWindow(run.window)
+     << "; permanent sliding, events and energies are of the whole run\n";
   int failed = 0;
   for (const auto& outcome : run.engines) {
     for (const auto& verdict : outcome.verdicts) failed += verdict.state == VerdictState::kFail;
@@ -209,6 +211,8 @@ nlohmann::ordered_json CompareJson(const CompareRun& run) {
   j["settings"] = {{"lowpass_hz", run.settings.lowpass_hz},
                    {"event_window_s", run.settings.event_window_s},
                    {"zoom_s", {run.zoom.start, run.zoom.end}}};
+  j["window_s"] = run.window ? nlohmann::ordered_json::array({run.window->start, run.window->end})
+                             : nlohmann::ordered_json("whole run");
   j["engines"] = nlohmann::ordered_json::array();
   for (const auto& outcome : run.engines) {
     nlohmann::ordered_json e;
@@ -222,6 +226,7 @@ nlohmann::ordered_json CompareJson(const CompareRun& run) {
       e["permanent_sliding_m"] = s.permanent_sliding;
       e["sliding_peak_to_peak_m"] = s.sliding_peak_to_peak;
       e["slip_episodes"] = s.slip_episodes;
+      e["peaks_method"] = s.peaks_method;
       for (const char* channel : {"energy_input", "energy_transmitted", "energy_friction"}) {
         e[std::string(channel) + "_J"] = FinalValue(*outcome.result, channel);
       }

@@ -39,6 +39,7 @@ struct CompareRun {
   std::string reference;
   CompareSettings settings;
   ZoomWindow zoom;
+  std::optional<MetricsWindow> window;  // the figures' span (--window, compare.window); nullopt: whole run
   std::vector<EngineOutcome> engines;
   std::vector<PlotFile> plots;
   std::string plots_note;  // why plots are missing, when they are

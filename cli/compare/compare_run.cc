@@ -13,13 +13,14 @@
 namespace slidelab::cli {
 
 EngineOutcome RunCompareEngine(const EngineRegistry& registry, std::shared_ptr<const Scenario> scenario,
-                               const std::string& engine_name, const std::string& out_dir) {
+                               const std::string& engine_name, const std::string& out_dir,
+                               const std::optional<MetricsWindow>& window) {
   EngineOutcome outcome;
   outcome.engine = engine_name;
   try {
     const Engine& engine = registry.Get(engine_name);
     Result result = engine.Run(std::move(scenario));
-    outcome.summary = Summarize(result);
+    outcome.summary = Summarize(result, window);
     WarnIfReplacingOtherScenario(ResultJsonPath(out_dir, result.scenario->name, engine_name), *result.scenario);
     const WrittenFiles files = WriteResult(result, *outcome.summary, out_dir);
     outcome.csv = files.csv;
@@ -37,7 +38,8 @@ EngineOutcome RunCompareEngine(const EngineRegistry& registry, std::shared_ptr<c
   return outcome;
 }
 
-void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference) {
+void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference,
+                       const std::optional<MetricsWindow>& window) {
   const std::string engine = reference.empty() ? SectionText(scenario, CompareSectionSpec(), "reference") : reference;
   if (!registry.known(engine)) {
     throw InputError((reference.empty() ? LocateKeyInFile(scenario.source_file, "compare.reference") + ": compare.reference"
@@ -57,16 +59,27 @@ void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario,
                                  "0.5 / simulation.output_dt = {:g} Hz (got {:g})",
                                  LocateKeyInFile(scenario.source_file, "compare.lowpass_hz"), nyquist, lowpass));
   }
+  const double end_time = scenario.excitation.end_time();
+  if (window) {
+    CheckMetricsWindow(*window, end_time, "--window");
+  } else if (const std::optional<MetricsWindow> section = CompareWindowOf(scenario)) {
+    const SectionSpec spec = CompareSectionSpec();
+    const std::string key = SectionHas(scenario, spec, "window.end") ? "compare.window.end" : "compare.window.start";
+    CheckMetricsWindow(*section, end_time, LocateKeyInFile(scenario.source_file, key) + ": compare.window");
+  }
 }
 
 CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference,
-                           const std::vector<std::string>& listed, const std::string& out_dir) {
-  CheckCompareInput(registry, scenario, reference);
+                           const std::vector<std::string>& listed, const std::string& out_dir,
+                           const std::optional<MetricsWindow>& window) {
+  CheckCompareInput(registry, scenario, reference, window);
   CompareRun run;
   run.scenario = scenario;
   run.reference = reference.empty() ? SectionText(scenario, CompareSectionSpec(), "reference") : reference;
   run.settings = CompareSettingsOf(scenario);
   run.zoom = ZoomWindowOf(scenario);
+  run.window = window ? window : CompareWindowOf(scenario);
+  run.settings.window = run.window;
   // One copy, shared by every engine's Result.
   const auto shared_scenario = std::make_shared<const Scenario>(scenario);
   // The reference runs first even when --engines leaves it out: everything is measured against it.
@@ -75,7 +88,7 @@ CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scena
     if (name != run.reference) engines.push_back(name);
   }
   for (const auto& name : engines) {
-    run.engines.push_back(RunCompareEngine(registry, shared_scenario, name, out_dir));
+    run.engines.push_back(RunCompareEngine(registry, shared_scenario, name, out_dir, run.window));
     const EngineOutcome& outcome = run.engines.back();
     std::cerr << scenario.name << " / " << name << ": "
               << (outcome.status == EngineStatus::kRan ? "ran" : outcome.reason) << "\n";

@@ -1,4 +1,4 @@
-// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plot]
+// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plot] [--window T0,T1]
 #include <filesystem>
 #include <iostream>
 
@@ -23,6 +23,7 @@ struct RunOptions {
   std::string out = "out";
   bool plot = false;
   std::string name;  // --name: the outputs' name instead of the scenario's
+  std::string window;  // --window T0,T1: the summary's peaks over this span
   ScenarioOptions scenario;
 };
 
@@ -33,6 +34,13 @@ int Run(const RunOptions& options) {
   std::vector<Scenario> loaded;
   for (const auto& path : options.scenarios) loaded.push_back(LoadScenario(path, BuiltinScenarioSections(), overrides));
   ApplyOutputName(options.name, &loaded);
+  std::optional<MetricsWindow> window;
+  if (!options.window.empty()) {
+    window = ParseMetricsWindow(options.window, "--window");
+    for (const auto& scenario : loaded) {
+      CheckMetricsWindow(*window, scenario.excitation.end_time(), "--window (" + scenario.source_file + ")");
+    }
+  }
   CheckOutputFolder(options.out);
   for (const auto& scenario : loaded) {
     const std::string readout = RecordReadout(scenario);
@@ -51,7 +59,7 @@ int Run(const RunOptions& options) {
       try {
         const Engine& engine = registry.Get(engine_name);
         const Result result = engine.Run(shared_scenario);
-        const Summary summary = Summarize(result);
+        const Summary summary = Summarize(result, window);
         WarnIfReplacingOtherScenario(ResultJsonPath(options.out, scenario.name, engine_name), scenario);
         const WrittenFiles files = WriteResult(result, summary, options.out);
         std::cerr << "wrote " << files.csv << " and " << files.json << " (" << result.rows() << " rows, "
@@ -86,6 +94,9 @@ void AddRunCommand(CLI::App& app, Action* action) {
       ->capture_default_str();
   command->add_option("--out", options->out, "output folder")->capture_default_str();
   command->add_flag("--plot", options->plot, "also write DIR/<name>.<engine>.png (sliding and accelerations; needs gnuplot)");
+  command->add_option("--window", options->window,
+                      "T0,T1 (s): the summary's peaks, peak |sliding| and sliding peak-to-peak over this span only "
+                      "(e.g. the steady part of a sine); default the whole run");
   AddOutputNameOption(command, &options->name);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Run(*options); }; });

@@ -115,11 +115,14 @@ CompareMetrics CompareResults(const Result& reference, const Result& candidate, 
   const auto& cand_time = candidate.column("time");
   const double slack = 1e-9 * std::max(1.0, std::abs(ref_time.back()));
   std::vector<std::size_t> rows;
+  const double from = settings.window ? std::max(cand_time.front(), settings.window->start) : cand_time.front();
+  const double to = settings.window ? std::min(cand_time.back(), settings.window->end) : cand_time.back();
   for (std::size_t r = 0; r < ref_time.size(); ++r) {
-    if (ref_time[r] >= cand_time.front() - slack && ref_time[r] <= cand_time.back() + slack) rows.push_back(r);
+    if (ref_time[r] >= from - slack && ref_time[r] <= to + slack) rows.push_back(r);
   }
   if (rows.empty()) {
-    throw std::invalid_argument("compare: " + candidate.engine + " and " + reference.engine + " do not overlap in time");
+    throw std::invalid_argument("compare: " + candidate.engine + " and " + reference.engine + " do not overlap in time" +
+                                (settings.window ? " inside the window" : ""));
   }
   std::vector<double> time;
   for (std::size_t r : rows) time.push_back(ref_time[r]);
@@ -152,9 +155,22 @@ CompareMetrics CompareResults(const Result& reference, const Result& candidate, 
   const auto& ref_sliding = reference.column("sliding_disp");
   const auto& cand_sliding = candidate.column("sliding_disp");
   out.permanent_sliding = Difference(ref_sliding.back(), cand_sliding.back());
-  const auto [ref_low, ref_high] = std::minmax_element(ref_sliding.begin(), ref_sliding.end());
-  const auto [cand_low, cand_high] = std::minmax_element(cand_sliding.begin(), cand_sliding.end());
-  out.sliding_peak_to_peak = Difference(*ref_high - *ref_low, *cand_high - *cand_low);
+  // Peak-to-peak over the compared rows (the window's, or the whole run's when the candidate
+  // covers it), each run's own rows.
+  auto peak_to_peak = [&](const Result& result) {
+    const auto& time_column = result.column("time");
+    const auto& sliding = result.column("sliding_disp");
+    double low = 0.0, high = 0.0;
+    bool any = false;
+    for (std::size_t r = 0; r < sliding.size(); ++r) {
+      if (settings.window && (time_column[r] < settings.window->start - slack || time_column[r] > settings.window->end + slack)) continue;
+      low = any ? std::min(low, sliding[r]) : sliding[r];
+      high = any ? std::max(high, sliding[r]) : sliding[r];
+      any = true;
+    }
+    return high - low;
+  };
+  out.sliding_peak_to_peak = Difference(peak_to_peak(reference), peak_to_peak(candidate));
   out.events = MatchEvents(reference.events, candidate.events, settings.event_window_s);
   out.energy_input = Difference(reference.column("energy_input").back(), candidate.column("energy_input").back());
   out.energy_transmitted =

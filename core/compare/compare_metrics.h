@@ -4,9 +4,11 @@
 // energies are compared. Pure functions: no files, no engines.
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/model/metrics_window.h"
 #include "core/model/result.h"
 #include "core/signal/interpolation.h"
 
@@ -15,6 +17,9 @@ namespace slidelab {
 struct CompareSettings {
   double lowpass_hz = 0.0;      // Hz, zero-phase low-pass of the acceleration channels; 0 = none
   double event_window_s = 0.1;  // s, largest time shift at which two slip events still match
+  // The channels' RMS and NRMSE and the sliding peak-to-peak are over this span (nullopt: the whole
+  // overlap); values at the end, events and energies stay of the whole run.
+  std::optional<MetricsWindow> window;
 };
 
 // A scalar of each run and their difference.

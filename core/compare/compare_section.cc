@@ -38,6 +38,8 @@ SectionSpec CompareSectionSpec() {
       {"event_window", 0.1, "s, largest time shift at which two slip events still match", {}, 0.0, {}},
       {"zoom_start", 10.2, "s, start of the zoomed plots (the study's figure 7)", {}, 0.0, {}},
       {"zoom_end", 11.3, "s, end of the zoomed plots", {}, 0.0, {}},
+      {"window.start", 0.0, "s, start of the metrics window (either key sets one; --window overrides)", {}, 0.0, {}},
+      {"window.end", 0.0, "s, end of the metrics window; 0 = the run's end", {}, 0.0, {}},
   };
   for (const auto& metric : CompareMetricKeys()) {
     spec.options.push_back({"tolerances.*." + metric.key, 0.0,
@@ -53,6 +55,14 @@ CompareSettings CompareSettingsOf(const Scenario& scenario) {
   settings.lowpass_hz = SectionNumber(scenario, spec, "lowpass_hz");
   settings.event_window_s = SectionNumber(scenario, spec, "event_window");
   return settings;
+}
+
+std::optional<MetricsWindow> CompareWindowOf(const Scenario& scenario) {
+  const SectionSpec spec = CompareSectionSpec();
+  if (!SectionHas(scenario, spec, "window.start") && !SectionHas(scenario, spec, "window.end")) return std::nullopt;
+  MetricsWindow window{SectionNumber(scenario, spec, "window.start"), SectionNumber(scenario, spec, "window.end")};
+  if (window.end == 0.0) window.end = scenario.excitation.end_time();
+  return window;
 }
 
 ZoomWindow ZoomWindowOf(const Scenario& scenario) {

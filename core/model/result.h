@@ -59,6 +59,21 @@ struct Event {
 
 std::string EventKindName(EventKind kind);
 
+// Values a channel takes between the rows that its peaks need (docs/outputs.md: peaks), where the
+// engine located them: the channel's stationary points inside the engine's internal steps and both
+// sides of each jump or kink. Peaks are then the largest |value| over the rows and these.
+struct BetweenRows {
+  std::vector<double> time;   // s
+  std::vector<double> value;  // the channel's unit
+  void Add(double t, double v) {
+    time.push_back(t);
+    value.push_back(v);
+  }
+};
+
+// How a Result's peaks are taken, for its summary's `peaks_method` (each engine sets its own).
+inline constexpr const char* kPeaksOverRows = "output rows";
+
 struct Result {
   std::string engine;
   // The resolved scenario that was run, shared by every Result of it (a record's samples are not
@@ -68,6 +83,9 @@ struct Result {
   std::vector<std::vector<double>> columns;  // columns[channel][row]
   std::vector<Event> events;
   nlohmann::ordered_json engine_info = nlohmann::ordered_json::object();  // settings and notes
+  // By channel index (empty, or one per channel): what the engine located between rows.
+  std::vector<BetweenRows> between_rows;
+  std::string peaks_method = kPeaksOverRows;
   double wall_time_s = 0.0;
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }

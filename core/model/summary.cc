@@ -8,15 +8,51 @@
 
 namespace slidelab {
 
-Summary Summarize(const Result& result) {
+namespace {
+
+// The smallest and largest value of channel c over the rows and the values between them, inside
+// the window; {0, 0} when none falls in it.
+std::pair<double, double> ChannelRange(const Result& result, int c, const std::optional<MetricsWindow>& window) {
+  const std::vector<double>& time = result.columns[result.channel_index("time")];
+  auto inside = [&](double t) { return !window || (t >= window->start && t <= window->end); };
+  bool any = false;
+  double low = 0.0, high = 0.0;
+  auto take = [&](double value) {
+    low = any ? std::min(low, value) : value;
+    high = any ? std::max(high, value) : value;
+    any = true;
+  };
+  const std::vector<double>& column = result.columns[c];
+  for (std::size_t r = 0; r < column.size(); ++r) {
+    if (inside(time[r])) take(column[r]);
+  }
+  if (static_cast<std::size_t>(c) < result.between_rows.size()) {
+    const BetweenRows& between = result.between_rows[c];
+    for (std::size_t k = 0; k < between.time.size(); ++k) {
+      if (inside(between.time[k])) take(between.value[k]);
+    }
+  }
+  return {low, high};
+}
+
+double PeakAbs(const Result& result, int c, const std::optional<MetricsWindow>& window) {
+  const auto [low, high] = ChannelRange(result, c, window);
+  return std::max(std::abs(low), std::abs(high));
+}
+
+}  // namespace
+
+Summary Summarize(const Result& result, const std::optional<MetricsWindow>& window) {
   Summary summary;
+  summary.peaks_method = result.peaks_method;
+  summary.window = window;
   if (result.rows() == 0) return summary;
   const auto& sliding = result.column("sliding_disp");
   summary.permanent_sliding = sliding.back();
   summary.ended_sticking = result.column("sticking").back() > 0.5;
-  const auto [low, high] = std::minmax_element(sliding.begin(), sliding.end());
-  summary.max_abs_sliding = std::max(std::abs(*low), std::abs(*high));
-  summary.sliding_peak_to_peak = *high - *low;
+  const auto [low, high] = ChannelRange(result, result.channel_index("sliding_disp"), window);
+  summary.max_abs_sliding = std::max(std::abs(low), std::abs(high));
+  summary.sliding_peak_to_peak = high - low;
   for (const auto& event : result.events) {
     if (event.kind != EventKind::kSlipStart) continue;
     ++summary.slip_episodes;
@@ -30,15 +66,13 @@ Summary Summarize(const Result& result) {
   for (std::size_t c = 0; c < result.channels.size(); ++c) {
     const std::string& name = result.channels[c].name;
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "_acc") == 0) {
-      double peak = 0.0;
-      for (double value : result.columns[c]) peak = std::max(peak, std::abs(value));
-      summary.peak_abs_acc.emplace_back(name, peak);
+      summary.peak_abs_acc.emplace_back(name, PeakAbs(result, static_cast<int>(c), window));
     }
     if (name.rfind("energy_", 0) == 0 && name != "energy_residual") {
       summary.energy_final.emplace_back(name, result.columns[c].back());
     }
   }
-  for (double value : result.column("rod_stress")) summary.peak_rod_stress = std::max(summary.peak_rod_stress, std::abs(value));
+  summary.peak_rod_stress = PeakAbs(result, result.channel_index("rod_stress"), window);
   double max_input = 0.0;
   for (double value : result.column("energy_input")) max_input = std::max(max_input, std::abs(value));
   for (double value : result.column("energy_residual")) summary.max_abs_residual = std::max(summary.max_abs_residual, std::abs(value));
@@ -72,6 +106,10 @@ nlohmann::ordered_json SummaryToJson(const Summary& s) {
   j["max_abs_energy_residual"] = s.max_abs_residual;
   j["relative_energy_residual"] = s.relative_residual;
   j["natural_frequencies_hz"] = s.natural_frequencies_hz;
+  // New keys (docs/outputs.md): how the peaks were taken and over which span.
+  j["peaks_method"] = s.peaks_method;
+  j["window_s"] = s.window ? nlohmann::ordered_json::array({s.window->start, s.window->end})
+                           : nlohmann::ordered_json("whole run");
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/model/metrics_window.h"
 #include "core/model/result.h"
 
 namespace slidelab {
@@ -25,9 +26,15 @@ struct Summary {
   double max_abs_residual = 0.0;       // J
   double relative_residual = 0.0;      // max|residual| / (max|input| + friction + damping at the end)
   std::vector<double> natural_frequencies_hz;
+  std::string peaks_method = kPeaksOverRows;  // the Result's: how its peaks were taken
+  // The peaks, max |sliding| and its peak-to-peak are over this window (nullopt: the whole run);
+  // the other figures are always of the whole run.
+  std::optional<MetricsWindow> window;
 };
 
-Summary Summarize(const Result& result);
+// Peaks are the largest |value| over the rows and the values the engine located between them
+// (Result::between_rows), inside `window` when one is given.
+Summary Summarize(const Result& result, const std::optional<MetricsWindow>& window = std::nullopt);
 nlohmann::ordered_json SummaryToJson(const Summary& summary);
 
 }  // namespace slidelab

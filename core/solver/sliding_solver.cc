@@ -9,6 +9,7 @@
 #include "core/base/error.h"
 #include "core/model/friction.h"
 #include "core/model/run_limits.h"
+#include "core/solver/hermite_extremum.h"
 #include "core/solver/phase_dynamics.h"
 #include "core/solver/slip_integrator.h"
 #include "core/solver/switch_locator.h"
@@ -40,9 +41,14 @@ class Solver {
     double sliding_acc = 0.0;   // m/s^2
     double damping_power = 0.0, damping_power_rate = 0.0;  // W, W/s
     double input_power = 0.0, input_power_rate = 0.0;      // W, W/s
+    // The channels whose peaks are kept between rows (peak_channels_), their values and rates.
+    Eigen::VectorXd peak_value, peak_rate;
   };
 
   void Inspect(PhaseState* state, Look* look);
+  void InspectPeakChannels(const TableSample& table, bool stick, Look* look) const;
+  void TrackPeaks(double t_end);
+  void RecordPeakChannels(double t, const Look& look);
   void Commit(PhaseState* to);
   void EnterPhase(Phase phase, int direction);
   void StartSlipOrStick(bool after_slip);
@@ -61,6 +67,19 @@ class Solver {
   Eigen::MatrixXd mass_;    // mass matrix of the nodes
   Eigen::RowVectorXd stiffness_sum_, damping_sum_;  // 1^T K and 1^T C: the shear V = 1^T(K u + C u')
   Eigen::RowVectorXd moment_row_;                   // h^T K: overturning moment of the elastic forces
+  // The plates' jerk u''' from the phase's equation of motion differentiated once.
+  Eigen::MatrixXd stick_mass_inverse_, slip_mass_inverse_;
+  Eigen::VectorXd stick_jerk_response_;  // M^-1 (-m): u''' per unit of table jerk while sticking
+  mutable Eigen::VectorXd jerk_scratch_, force_rate_scratch_;
+
+  // Peaks between rows (Result::between_rows): table_acc, base_acc, each plate's acceleration and
+  // the rod stress are followed at every step; where one turns inside a step its stationary point is
+  // located on the exact solution, and where it jumps or turns at a step's end both sides are kept.
+  std::vector<int> peak_channels_;
+  Eigen::VectorXd end_value_, end_rate_;  // at the end of the last step (its left limit)
+  bool have_end_ = false;
+  PhaseState probe_;
+  Look probe_look_;
 
   SolverStats stats_;
   PhaseDynamics phases_;
@@ -96,9 +115,22 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     stiffness_sum_ = ones * k;
     damping_sum_ = ones * c;
     moment_row_ = problem.body.heights.transpose() * k;
-    for (Look* look : {&look_, &next_look_}) look->motion.setZero(3 * n_);
+    for (Look* look : {&look_, &next_look_, &probe_look_}) look->motion.setZero(3 * n_);
+    stick_mass_inverse_ = mass_.inverse();
+    slip_mass_inverse_ = (mass_ - m_ * m_.transpose() / mt_).inverse();
+    stick_jerk_response_ = -(stick_mass_inverse_ * m_);
+    jerk_scratch_.setZero(n_);
+    force_rate_scratch_.setZero(n_);
   }
   row_.resize(layout_.count);
+  peak_channels_ = {layout_.table_acc, layout_.base_acc};
+  for (int i = 0; i < n_; ++i) peak_channels_.push_back(layout_.plate_acc(i));
+  if (n_ > 0) peak_channels_.push_back(layout_.rod_stress);
+  for (Look* look : {&look_, &next_look_, &probe_look_}) {
+    look->peak_value.setZero(peak_channels_.size());
+    look->peak_rate.setZero(peak_channels_.size());
+  }
+  result_->between_rows.assign(layout_.count, {});
 }
 
 void Solver::Inspect(PhaseState* state, Look* look) {
@@ -133,6 +165,90 @@ void Solver::Inspect(PhaseState* state, Look* look) {
     look->friction = phases_.slip_force();
     look->sliding_acc = phases_.SlidingAcceleration(state);
   }
+  InspectPeakChannels(table, stick, look);
+}
+
+void Solver::InspectPeakChannels(const TableSample& table, bool stick, Look* look) const {
+  double* value = look->peak_value.data();
+  double* rate = look->peak_rate.data();
+  value[0] = table.a;
+  rate[0] = table.jerk;
+  value[1] = table.a + look->sliding_acc;
+  rate[1] = table.jerk;  // stick: the base moves with the table
+  if (n_ == 0) {
+    if (!stick) rate[1] = 0.0;  // a rigid block in Coulomb slip: constant acceleration
+    return;
+  }
+  const double* u = look->motion.data();
+  const Eigen::Map<const Eigen::VectorXd> displacement(u, n_), velocity(u + n_, n_), acceleration(u + 2 * n_, n_);
+  // Differentiating the phase's equation of motion: M_phase u''' = -(C u'' + K u') + forcing rate.
+  force_rate_scratch_.noalias() = problem_.body.damping * acceleration;
+  force_rate_scratch_.noalias() += problem_.body.stiffness * velocity;
+  if (stick) {
+    jerk_scratch_.noalias() = -(stick_mass_inverse_ * force_rate_scratch_);
+    jerk_scratch_ += stick_jerk_response_ * table.jerk;
+  } else {
+    // Total momentum with a constant friction: M_t (a_g + s'') + m^T u'' = const, so the base's
+    // acceleration changes at -m^T u''' / M_t.
+    jerk_scratch_.noalias() = -(slip_mass_inverse_ * force_rate_scratch_);
+    rate[1] = -m_.dot(jerk_scratch_) / mt_;
+  }
+  for (int i = 0; i < n_; ++i) {
+    value[2 + i] = value[1] + acceleration[i];
+    rate[2 + i] = rate[1] + jerk_scratch_[i];
+  }
+  value[2 + n_] = problem_.body.rod_stress_per_moment * moment_row_.dot(displacement);
+  rate[2 + n_] = problem_.body.rod_stress_per_moment * moment_row_.dot(velocity);
+}
+
+void Solver::RecordPeakChannels(double t, const Look& look) {
+  for (std::size_t c = 0; c < peak_channels_.size(); ++c) result_->between_rows[peak_channels_[c]].Add(t, look.peak_value[c]);
+}
+
+// After a step from state_ (look_) to t_end (next_look_), one phase and one forcing throughout.
+void Solver::TrackPeaks(double t_end) {
+  const double h = t_end - state_.t;
+  for (std::size_t c = 0; c < peak_channels_.size(); ++c) {
+    BetweenRows& kept = result_->between_rows[peak_channels_[c]];
+    const double value_a = look_.peak_value[c], rate_a = look_.peak_rate[c];
+    if (have_end_) {
+      // The step's start: a jump (a switch), or a turn at a kink (the rate changes sign across a
+      // breakpoint or a switch), is an extremum that no step's inside holds.
+      const double value_left = end_value_[c], rate_left = end_rate_[c];
+      if (value_left != value_a) {
+        kept.Add(state_.t, value_left);
+        kept.Add(state_.t, value_a);
+      } else if (rate_left * rate_a < 0.0 || ((rate_left == 0.0) != (rate_a == 0.0))) {
+        kept.Add(state_.t, value_a);
+      }
+    }
+    const double value_b = next_look_.peak_value[c], rate_b = next_look_.peak_rate[c];
+    if (!(rate_a * rate_b < 0.0)) continue;
+    // A turn inside the step: start from the Hermite interpolant's stationary point, then one
+    // Newton step on the exact solution's rate; keep the exact value there (or at the first guess,
+    // whichever is larger in magnitude: both are values the solution takes).
+    const HermiteTurn turn = HermiteStationaryPoint(value_a, rate_a, value_b, rate_b, h);
+    double t = state_.t + turn.fraction * h;
+    phases_.Propagate(&state_, t, &probe_);
+    Inspect(&probe_, &probe_look_);
+    double best = probe_look_.peak_value[c];
+    const double probe_rate = probe_look_.peak_rate[c];
+    if (turn.curvature != 0.0) {
+      const double t_newton = t - probe_rate / turn.curvature;
+      if (t_newton > state_.t && t_newton < t_end && t_newton != t) {
+        phases_.Propagate(&state_, t_newton, &probe_);
+        Inspect(&probe_, &probe_look_);
+        if (std::abs(probe_look_.peak_value[c]) >= std::abs(best)) {
+          best = probe_look_.peak_value[c];
+          t = t_newton;
+        }
+      }
+    }
+    kept.Add(t, best);
+  }
+  end_value_ = next_look_.peak_value;
+  end_rate_ = next_look_.peak_rate;
+  have_end_ = true;
 }
 
 void Solver::CheckFinite(const PhaseState& state) const {
@@ -155,6 +271,7 @@ void Solver::Commit(PhaseState* to) {
   const double h = to->t - state_.t;
   const Phase phase = phases_.phase();
   if (h > 0.0) {
+    TrackPeaks(to->t);
     energy_damping_ += HermiteIntegral(look_.damping_power, look_.damping_power_rate, next_look_.damping_power,
                                        next_look_.damping_power_rate, h);
     if (phase == Phase::kStick && n_ == 0) {
@@ -198,6 +315,8 @@ void Solver::EnterPhase(Phase phase, int direction) {
 void Solver::StartSlipOrStick(bool after_slip) {
   if (after_slip) {
     result_->events.push_back({state_.t, EventKind::kSlipEnd, phases_.direction()});
+    // Sliding is monotonic within a slip and constant in a stick: its extrema are the slip ends.
+    result_->between_rows[layout_.sliding_disp].Add(state_.t, state_.s);
     state_.sv = 0.0;
     EnterPhase(Phase::kStick, 0);
   }
@@ -233,6 +352,11 @@ void Solver::StepSlipIntegrator(double t_end) {
   phases_.set_slip_force(-SlidingCoefficient(problem_.friction, state_.sv) * normal_ * phases_.direction());
   Inspect(&state_, &look_);
   CheckFinite(state_);
+  // The velocity-dependent slip is not in closed form: its peaks are sampled at the integrator's steps.
+  RecordPeakChannels(state_.t, look_);
+  end_value_ = look_.peak_value;
+  end_rate_ = look_.peak_rate;
+  have_end_ = true;
   if (outcome.stopped) StartSlipOrStick(true);
 }
 
@@ -347,6 +471,7 @@ SolverStats Solver::Run() {
     AppendRow();
   }
   rows_.Flush();
+  result_->peaks_method = use_integrator_ ? kPeaksExactSampledSlip : kPeaksExact;
   return stats_;
 }
 

@@ -45,6 +45,11 @@ struct SolverStats {
 SolverStats SolveSliding(const SlidingProblem& problem, const Motion& table, const SolverSettings& settings,
                          Result* result);
 
+// Result::peaks_method of a native run (docs/outputs.md: peaks).
+inline constexpr const char* kPeaksExact = "exact (between rows)";
+inline constexpr const char* kPeaksExactSampledSlip =
+    "exact (between rows); velocity-dependent slip phases at the Runge-Kutta steps";
+
 // The internal step cap chosen for a body and an excitation (s).
 double AutomaticMaxStep(const BodyModel& body, const Excitation& excitation);
 

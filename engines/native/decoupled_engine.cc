@@ -68,6 +68,16 @@ class DecoupledEngine : public Engine {
       result.columns[layout.plate_acc(i)] = body_result.columns[layout.plate_acc(i)];
       result.columns[layout.plate_disp(i)] = body_result.columns[layout.plate_disp(i)];
     }
+    // Between rows: sliding from the block, the table, plates and stress from the fixed-base body.
+    // The block's base_acc is of the equivalent motion, so the reported one has its rows only.
+    if (fixed.body.size() > 0) {
+      result.between_rows[layout.base_acc] = {};
+      for (int c : {layout.table_acc, layout.rod_stress}) result.between_rows[c] = body_result.between_rows[c];
+      for (int i = 0; i < fixed.body.size(); ++i) {
+        result.between_rows[layout.plate_acc(i)] = body_result.between_rows[layout.plate_acc(i)];
+      }
+      result.peaks_method += "; base_acc at output rows";
+    }
     result.engine_info = NativeInfo("decoupled", settings, block_stats);
     result.engine_info["plates"] = "fixed-base response (the decoupling assumption)";
     result.engine_info["energy"] = "of the rigid block under the equivalent motion a_eq; strain and damping are in "

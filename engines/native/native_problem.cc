@@ -67,6 +67,14 @@ void ExpandRigidPlates(const Result& rigid, Result* target) {
   const int tail = from.count - from.friction_force;
   for (int c = 0; c < tail; ++c) copy(from.friction_force + c, to.friction_force + c);
   target->events = rigid.events;
+  // The values located between rows move with their channels, the base's to every plate too.
+  target->peaks_method = rigid.peaks_method;
+  target->between_rows.clear();
+  if (rigid.between_rows.empty()) return;
+  target->between_rows.assign(to.count, {});
+  for (int c = 0; c <= from.base_acc; ++c) target->between_rows[c] = rigid.between_rows[c];
+  for (int i = 0; i < plates; ++i) target->between_rows[to.plate_acc(i)] = rigid.between_rows[from.base_acc];
+  for (int c = 0; c < tail; ++c) target->between_rows[to.friction_force + c] = rigid.between_rows[from.friction_force + c];
 }
 
 }  // namespace slidelab

@@ -20,8 +20,8 @@ nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSe
 
 // Copies `rigid`, a result laid out for no plates (the rigid-block problem), into the layout of
 // `target` (as many plates as its channels hold): every plate's acceleration is the base's (a rigid
-// body moves as one), every plate's displacement relative to the base is zero, and the events are
-// copied.
+// body moves as one), every plate's displacement relative to the base is zero, and the events, the
+// values between rows and the peaks method are copied.
 void ExpandRigidPlates(const Result& rigid, Result* target);
 
 }  // namespace slidelab
