@@ -97,18 +97,19 @@ TEST(NativePeaks, FreeStudyPeaksDoNotDependOnTheOutputStep) {
     const Summary a = Summarize(coarse_result), b = Summarize(fine_result);
     EXPECT_EQ(a.peaks_method, b.peaks_method);
     EXPECT_EQ(a.peaks_method.rfind(kPeaksExact, 0), 0u) << a.peaks_method;
-    // 1e-6 relative: both are the exact solution's extrema, located on two different step grids
-    // (internal steps 1.16 ms and 0.5 ms); the switch times they share agree to 1e-9 s, and a
-    // jump's sides are taken at the switch itself.
+    // 1e-9 relative (measured 4e-12): both are the exact solution's extrema, located on two
+    // different step grids (internal steps 1.16 ms and 0.5 ms); the switch times they share agree
+    // to 1e-9 s, and a jump's sides are taken at the switch itself.
     for (const auto& [channel, peak] : b.peak_abs_acc) {
       if (engine == "decoupled" && channel == "base_acc") continue;  // rows only (its peaks_method says so)
-      EXPECT_NEAR(Lookup(a.peak_abs_acc, channel), peak, 1e-6 * peak) << channel;
+      EXPECT_NEAR(Lookup(a.peak_abs_acc, channel), peak, 1e-9 * peak) << channel;
     }
-    EXPECT_NEAR(a.peak_rod_stress, b.peak_rod_stress, 1e-6 * b.peak_rod_stress);
-    EXPECT_NEAR(a.max_abs_sliding, b.max_abs_sliding, 1e-6 * b.max_abs_sliding);
-    EXPECT_NEAR(a.sliding_peak_to_peak, b.sliding_peak_to_peak, 1e-6 * b.sliding_peak_to_peak);
+    EXPECT_NEAR(a.peak_rod_stress, b.peak_rod_stress, 1e-9 * b.peak_rod_stress);
+    EXPECT_NEAR(a.max_abs_sliding, b.max_abs_sliding, 1e-9 * b.max_abs_sliding);
+    EXPECT_NEAR(a.sliding_peak_to_peak, b.sliding_peak_to_peak, 1e-9 * b.sliding_peak_to_peak);
     if (engine == "coupled") {
-      // What the rows gave: the top plate's peak 10 % or more low at 0.05 s (the 19 %).
+      // What the rows gave: the top plate's peak 10 % or more low at 0.05 s (measured 12.7 %:
+      // 9.359 against 10.723 m/s2; the 19 % was of an earlier build).
       const double end = coarse_result.column("time").back();
       EXPECT_LT(RowPeak(coarse_result, "plate3_acc", 0.0, end), 0.9 * Lookup(b.peak_abs_acc, "plate3_acc"));
     }
