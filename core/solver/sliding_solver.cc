@@ -67,10 +67,11 @@ class Solver {
   Eigen::MatrixXd mass_;    // mass matrix of the nodes
   Eigen::RowVectorXd stiffness_sum_, damping_sum_;  // 1^T K and 1^T C: the shear V = 1^T(K u + C u')
   Eigen::RowVectorXd moment_row_;                   // h^T K: overturning moment of the elastic forces
-  // The plates' jerk u''' from the phase's equation of motion differentiated once.
-  Eigen::MatrixXd stick_mass_inverse_, slip_mass_inverse_;
+  // The plates' jerk from the phase's equation of motion differentiated once: u''' = J [u'; u'']
+  // (+ M^-1 (-m) a_g' while sticking), J = -(phase mass)^-1 [K C], n x 2n column-major; read with
+  // plain loops, as the rows are (a 3-plate body at every step).
+  Eigen::MatrixXd stick_jerk_, slip_jerk_;
   Eigen::VectorXd stick_jerk_response_;  // M^-1 (-m): u''' per unit of table jerk while sticking
-  mutable Eigen::VectorXd jerk_scratch_, force_rate_scratch_;
 
   // Peaks between rows (Result::between_rows): table_acc, base_acc, each plate's acceleration and
   // the rod stress are followed at every step; where one turns inside a step its stationary point is
@@ -116,11 +117,12 @@ Solver::Solver(const SlidingProblem& problem, const Motion& table, const SolverS
     damping_sum_ = ones * c;
     moment_row_ = problem.body.heights.transpose() * k;
     for (Look* look : {&look_, &next_look_, &probe_look_}) look->motion.setZero(3 * n_);
-    stick_mass_inverse_ = mass_.inverse();
-    slip_mass_inverse_ = (mass_ - m_ * m_.transpose() / mt_).inverse();
-    stick_jerk_response_ = -(stick_mass_inverse_ * m_);
-    jerk_scratch_.setZero(n_);
-    force_rate_scratch_.setZero(n_);
+    Eigen::MatrixXd stiffness_damping(n_, 2 * n_);
+    stiffness_damping << k, c;
+    const Eigen::MatrixXd stick_inverse = mass_.inverse();
+    stick_jerk_ = -(stick_inverse * stiffness_damping);
+    slip_jerk_ = -((mass_ - m_ * m_.transpose() / mt_).inverse() * stiffness_damping);
+    stick_jerk_response_ = -(stick_inverse * m_);
   }
   row_.resize(layout_.count);
   peak_channels_ = {layout_.table_acc, layout_.base_acc};
@@ -180,25 +182,27 @@ void Solver::InspectPeakChannels(const TableSample& table, bool stick, Look* loo
     return;
   }
   const double* u = look->motion.data();
-  const Eigen::Map<const Eigen::VectorXd> displacement(u, n_), velocity(u + n_, n_), acceleration(u + 2 * n_, n_);
-  // Differentiating the phase's equation of motion: M_phase u''' = -(C u'' + K u') + forcing rate.
-  force_rate_scratch_.noalias() = problem_.body.damping * acceleration;
-  force_rate_scratch_.noalias() += problem_.body.stiffness * velocity;
-  if (stick) {
-    jerk_scratch_.noalias() = -(stick_mass_inverse_ * force_rate_scratch_);
-    jerk_scratch_ += stick_jerk_response_ * table.jerk;
-  } else {
-    // Total momentum with a constant friction: M_t (a_g + s'') + m^T u'' = const, so the base's
-    // acceleration changes at -m^T u''' / M_t.
-    jerk_scratch_.noalias() = -(slip_mass_inverse_ * force_rate_scratch_);
-    rate[1] = -m_.dot(jerk_scratch_) / mt_;
-  }
+  const double* v = u + n_;  // then u'', contiguous: [u'; u''] is what the jerk matrix reads
+  const double* jerk_matrix = (stick ? stick_jerk_ : slip_jerk_).data();
+  double* jerk = rate + 2;  // u''' first, then each plate's rate adds the base's
+  double base_jerk = 0.0, moment = 0.0, moment_rate = 0.0;
   for (int i = 0; i < n_; ++i) {
-    value[2 + i] = value[1] + acceleration[i];
-    rate[2 + i] = rate[1] + jerk_scratch_[i];
+    double sum = stick ? stick_jerk_response_[i] * table.jerk : 0.0;
+    for (int j = 0; j < 2 * n_; ++j) sum += jerk_matrix[i + j * n_] * v[j];
+    jerk[i] = sum;
+    base_jerk += m_[i] * sum;
+    moment += moment_row_[i] * u[i];
+    moment_rate += moment_row_[i] * v[i];
   }
-  value[2 + n_] = problem_.body.rod_stress_per_moment * moment_row_.dot(displacement);
-  rate[2 + n_] = problem_.body.rod_stress_per_moment * moment_row_.dot(velocity);
+  // Slip with a constant friction: M_t (a_g + s'') + m^T u'' is constant, so the base's
+  // acceleration changes at -m^T u''' / M_t.
+  if (!stick) rate[1] = -base_jerk / mt_;
+  for (int i = 0; i < n_; ++i) {
+    value[2 + i] = value[1] + v[n_ + i];
+    rate[2 + i] += rate[1];
+  }
+  value[2 + n_] = problem_.body.rod_stress_per_moment * moment;
+  rate[2 + n_] = problem_.body.rod_stress_per_moment * moment_rate;
 }
 
 void Solver::RecordPeakChannels(double t, const Look& look) {
@@ -224,27 +228,17 @@ void Solver::TrackPeaks(double t_end) {
     }
     const double value_b = next_look_.peak_value[c], rate_b = next_look_.peak_rate[c];
     if (!(rate_a * rate_b < 0.0)) continue;
-    // A turn inside the step: start from the Hermite interpolant's stationary point, then one
-    // Newton step on the exact solution's rate; keep the exact value there (or at the first guess,
-    // whichever is larger in magnitude: both are values the solution takes).
+    // A turn inside the step: the exact solution at the Hermite interpolant's stationary point,
+    // plus the Newton correction -x'^2 / (2 x'') that takes its value to the turn's (x'' from the
+    // interpolant: the correction is already second order, so its own error is negligible).
     const HermiteTurn turn = HermiteStationaryPoint(value_a, rate_a, value_b, rate_b, h);
-    double t = state_.t + turn.fraction * h;
+    ++stats_.peak_turns;
+    const double t = state_.t + turn.fraction * h;
     phases_.Propagate(&state_, t, &probe_);
     Inspect(&probe_, &probe_look_);
-    double best = probe_look_.peak_value[c];
     const double probe_rate = probe_look_.peak_rate[c];
-    if (turn.curvature != 0.0) {
-      const double t_newton = t - probe_rate / turn.curvature;
-      if (t_newton > state_.t && t_newton < t_end && t_newton != t) {
-        phases_.Propagate(&state_, t_newton, &probe_);
-        Inspect(&probe_, &probe_look_);
-        if (std::abs(probe_look_.peak_value[c]) >= std::abs(best)) {
-          best = probe_look_.peak_value[c];
-          t = t_newton;
-        }
-      }
-    }
-    kept.Add(t, best);
+    const double correction = turn.curvature != 0.0 ? -probe_rate * probe_rate / (2.0 * turn.curvature) : 0.0;
+    kept.Add(t, probe_look_.peak_value[c] + correction);
   }
   end_value_ = next_look_.peak_value;
   end_rate_ = next_look_.peak_rate;

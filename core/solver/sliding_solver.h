@@ -35,6 +35,7 @@ struct SolverStats {
   long steps = 0;
   long events = 0;
   long event_iterations = 0;
+  long peak_turns = 0;  // turns of the peak channels located inside steps (each one or two propagations)
   double internal_step = 0.0;  // s
 };
 

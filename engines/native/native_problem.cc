@@ -47,6 +47,8 @@ nlohmann::ordered_json NativeInfo(const std::string& formulation, const SolverSe
   info["event_time_tolerance_s"] = settings.event_time_tolerance;
   info["rk_tolerance"] = settings.tolerance;
   info["steps"] = stats.steps;
+  info["peak_turns"] = stats.peak_turns;
+  info["peaks"] = "extrema located on the exact solution between rows (docs/outputs.md: peaks)";
   info["accelerations"] = "exact, from the equations of motion";
   return info;
 }

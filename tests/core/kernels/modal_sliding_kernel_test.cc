@@ -143,10 +143,10 @@ void ExpectAgreement(const Scenario& scenario, const std::string& engine, Agreem
       unseen_peak = std::max(unseen_peak, std::abs(trace.sliding[i]));
     }
   }
-  // max |s|: the kernel's is exact (at the stops); the engine's is its largest row, so the two
-  // agree once the stops no row sees are added to the engine's.
+  // max |s|: the kernel's is exact (at the stops), and so is the engine's (its stops are kept
+  // between rows, issue #13); adding the stops no row sees changes nothing.
   EXPECT_NEAR(kernel.max_abs, std::max(summary.max_abs_sliding, unseen_peak), 1e-9) << engine;
-  EXPECT_GE(kernel.max_abs, summary.max_abs_sliding - 1e-9) << engine;
+  EXPECT_NEAR(kernel.max_abs, summary.max_abs_sliding, 1e-9) << engine;
   const double difference = kernel.max_abs - summary.max_abs_sliding;
   agreement->permanent_error = std::max(agreement->permanent_error, std::abs(kernel.permanent - summary.permanent_sliding));
   agreement->max_error = std::max(agreement->max_error, difference);

@@ -47,10 +47,9 @@ TEST_P(RigidBlockKernel, AgreesWithTheNewmarkEngineTwoWayAndDownslope) {
     ASSERT_GT(std::abs(summary.permanent_sliding), 1e-3) << "a case that slides";
     // Both are exact on a piecewise-linear record: they differ by rounding (~1e-12 m).
     EXPECT_NEAR(kernel.permanent, summary.permanent_sliding, 1e-9) << GetParam().file << " downslope " << downslope;
-    // The engine's peak is over its rows, the kernel's at the stops themselves: a row misses the
-    // turning point by at most s'' dt^2 / 2 ~ 5e-5 m at dt = 0.01 s and 1 m/s2.
-    EXPECT_GE(kernel.max_abs, summary.max_abs_sliding - 1e-12);
-    EXPECT_NEAR(kernel.max_abs, summary.max_abs_sliding, 2e-4);
+    // Both peaks are at the stops themselves (the engine's between its rows since issue #13; over
+    // the rows it was up to s'' dt^2 / 2 ~ 5e-5 m low): equal to rounding, as the permanent sliding.
+    EXPECT_NEAR(kernel.max_abs, summary.max_abs_sliding, 1e-9);
     EXPECT_EQ(kernel.episodes, summary.slip_episodes);
     EXPECT_TRUE(kernel.came_to_rest);
   }
