@@ -35,6 +35,7 @@ struct SolverStats {
   long steps = 0;
   long events = 0;
   long event_iterations = 0;
+  long peak_turns = 0;  // turns of the peak channels located inside steps (each one or two propagations)
   double internal_step = 0.0;  // s
 };
 
@@ -44,6 +45,11 @@ struct SolverStats {
 // non-finite or runaway state.
 SolverStats SolveSliding(const SlidingProblem& problem, const Motion& table, const SolverSettings& settings,
                          Result* result);
+
+// Result::peaks_method of a native run (docs/outputs.md: peaks).
+inline constexpr const char* kPeaksExact = "exact (between rows)";
+inline constexpr const char* kPeaksExactSampledSlip =
+    "exact (between rows); velocity-dependent slip phases at the Runge-Kutta steps";
 
 // The internal step cap chosen for a body and an excitation (s).
 double AutomaticMaxStep(const BodyModel& body, const Excitation& excitation);
