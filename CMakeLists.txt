@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(SLIDELAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SLIDELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SLIDELAB_WITH_PYTHON "Build the Python module slidelab (python/, docs/python.md)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -37,4 +38,8 @@ endif()
 if(SLIDELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# After the tests: the module's pytest suite is one of them.
+if(SLIDELAB_WITH_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -20,6 +20,9 @@ PACKAGES=(
   libosmesa6-dev                            # off-screen rendering (render/: Mesa llvmpipe, no GPU)
   libpng-dev                                # PNG frames and stills (render/png_writer.cc)
   ffmpeg                                    # MP4 encoding
+  python3-dev pybind11-dev                  # the Python module (python/, docs/python.md), for Debian's python3
+  python3-numpy python3-pandas              # its arrays and DataFrames
+  python3-pytest python3-matplotlib         # its test suite (python/tests) and docs/python.md's figure
 )
 
 missing=()
