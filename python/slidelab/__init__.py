@@ -244,6 +244,8 @@ def batch(cases: Iterable[Mapping[str, Any]], scenario: Scenario | str | os.Path
     import pandas as pd
     arrays: dict[str, np.ndarray] = {}
     shown: dict[str, str] = {}  # the record cell given to C++ -> the record column of the results
+    cells: dict[int, str] = {}  # id of an array record -> its cell
+    keep: list[Any] = []
     text = io.StringIO()
     writer = csv.writer(text, lineterminator="\n")
     writer.writerow(_MANIFEST_COLUMNS)
@@ -257,8 +259,13 @@ def batch(cases: Iterable[Mapping[str, Any]], scenario: Scenario | str | os.Path
         row = dict(case)
         record = row.get("record")
         if isinstance(record, (np.ndarray, list, tuple)):
-            cell = f"array:{len(arrays)}"
-            arrays[cell] = np.ascontiguousarray(record, dtype=float)
+            # One cell per array object: its cases share one loaded record (read once, as the
+            # command reads a file once), and its kmax is computed once.
+            cell = cells.get(id(record))
+            if cell is None:
+                cell = cells[id(record)] = f"array:{len(arrays)}"
+                arrays[cell] = np.ascontiguousarray(record, dtype=float)
+                keep.append(record)  # its id stays unique while the cases are read
             shown[cell] = str(row.get("name", cell))
             row["record"] = cell
             row.setdefault("format", "column")
