@@ -36,7 +36,7 @@ def run_sh(script):
 
 
 def test_the_sh_blocks_import_the_module():
-    (sh,) = blocks("docs/python.md", "sh")
+    (sh,) = [b for b in blocks("docs/python.md", "sh") if "import slidelab" in b]
     out = run_sh(sh)
     assert out.split()[0] == slidelab.__version__ and "coupled" in out
     readme = [b for b in blocks("README.md", "sh") if "import slidelab" in b]
