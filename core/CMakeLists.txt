@@ -30,7 +30,7 @@ slidelab_layer(NAME records FOLDER core/io/records
   DEPENDS slidelab_model)
 
 slidelab_layer(NAME io FOLDER core/io
-  SOURCES yaml_reader.cc scenario_loader.cc scenario_json.cc scenario_hash.cc result_reader.cc result_writer.cc
+  SOURCES yaml_reader.cc yaml_document.cc scenario_loader.cc scenario_json.cc scenario_hash.cc result_reader.cc result_writer.cc
   DEPENDS slidelab_records yaml-cpp fmt::fmt)
 
 slidelab_layer(NAME motion FOLDER core/motion

@@ -74,7 +74,9 @@ std::string CsvCell(const std::string& text) {
 Manifest ParseManifest(const std::string& text, const std::string& path) {
   Manifest manifest;
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  std::istringstream in(text);
+  // A spreadsheet's "CSV UTF-8" starts with a byte order mark, which is not part of the first column's name.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.rfind(bom, 0) == 0 ? text.substr(bom.size()) : text);
   std::string line;
   std::size_t line_number = 0;
   std::map<std::string, std::size_t> column;  // name -> index

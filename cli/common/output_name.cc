@@ -18,9 +18,8 @@ void AddOutputNameOption(CLI::App* command, std::string* name) {
 }
 
 void CheckOutputName(const std::string& name) {
-  if (name.empty() || name.find_first_of("/\\ \t") != std::string::npos || name == "." || name == "..") {
-    throw InputError("--name " + name + ": must be a non-empty word without spaces or slashes (it names the output files)");
-  }
+  // The scenario's own name rule (core/model/scenario.h).
+  if (const std::string rule = NameRuleBroken(name); !rule.empty()) throw InputError("--name " + name + ": " + rule);
 }
 
 void ApplyOutputName(const std::string& name, std::vector<Scenario>* scenarios) {

@@ -111,6 +111,13 @@ Json ScenarioToJson(const Scenario& scenario) {
     else j[path] = Options(options);
   }
   if (!engines.empty()) j["engines"] = engines;
+  // Only when raised, so the echo (and scenario_hash) of a scenario within the defaults is as before.
+  const RunLimits defaults;
+  if (scenario.limits.max_rows != defaults.max_rows || scenario.limits.max_events != defaults.max_events ||
+      scenario.limits.max_steps != defaults.max_steps) {
+    j["limits"] = {{"max_rows", scenario.limits.max_rows}, {"max_events", scenario.limits.max_events},
+                   {"max_steps", scenario.limits.max_steps}};
+  }
   return j;
 }
 

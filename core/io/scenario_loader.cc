@@ -10,15 +10,15 @@
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
+#include "core/io/records/record_numbers.h"
 #include "core/io/records/record_reader.h"
 #include "core/model/scenario_sections.h"
+#include "core/io/yaml_document.h"
 #include "core/io/yaml_reader.h"
 
 namespace slidelab {
 
 namespace {
-
-constexpr double kMaxOutputRows = 1e8;  // 1e8 rows of the ~25 channels are 20 GB
 
 // At most nine digits, so std::stoul cannot overflow (an out_of_range would surface as a failed run).
 bool IsIndex(const std::string& part) {
@@ -139,7 +139,7 @@ void ReadBody(MappingReader body_in, Body* body) {
   const std::vector<double> size = base.numbers("size");
   if (size.size() != 3) base.fail("size", "must be [x, y, z] in m", std::to_string(size.size()) + " values");
   for (int i = 0; i < 3; ++i) {
-    base.require(size[i] > 0, "size", "every side must be > 0 m", size[i]);
+    base.require_item(size[i] > 0, "size", i, "every side must be > 0 m", size[i]);
     body->base.size[i] = size[i];
   }
   base.reject_unknown();
@@ -194,7 +194,9 @@ void ReadBody(MappingReader body_in, Body* body) {
       body_in.fail("springs", "the shear model needs one spring (N/m) per plate, base to top",
                    std::to_string(body->springs.size()) + " for " + std::to_string(body->plates.size()) + " plates");
     }
-    for (double k : body->springs) body_in.require(k > 0, "springs", "every spring must be > 0 N/m", k);
+    for (std::size_t i = 0; i < body->springs.size(); ++i) {
+      body_in.require_item(body->springs[i] > 0, "springs", i, "every spring must be > 0 N/m", body->springs[i]);
+    }
   } else if (body_in.has("springs")) {
     body_in.fail("springs", "are for body.stiffness shear", "a list");
   }
@@ -280,6 +282,7 @@ void ReadRecordExcitation(MappingReader& in, const std::string& base_dir, Excita
   record.dt = in.number("dt", 0.0);
   in.require(record.dt >= 0, "dt", "must be > 0 s", record.dt);
   record.scale = in.number("scale", 1.0);
+  in.require(record.scale != 0.0, "scale", "must not be 0 (the table would not move)", record.scale);
   record.duration = in.number("duration", 0.0);
   in.require(record.duration >= 0, "duration", "must be > 0 s (0 or absent: the whole record)", record.duration);
   excitation->tail = in.number("tail", 0.0);
@@ -307,7 +310,16 @@ void ReadRecordExcitation(MappingReader& in, const std::string& base_dir, Excita
   }
   record.sample_dt = samples.dt;
   record.acceleration.resize(count);
-  for (std::size_t i = 0; i < count; ++i) record.acceleration[i] = samples.values[i] * to_si * record.scale;
+  for (std::size_t i = 0; i < count; ++i) {
+    record.acceleration[i] = samples.values[i] * to_si * record.scale;
+    if (!std::isfinite(record.acceleration[i])) {
+      std::ostringstream rule;
+      rule << "the value " << samples.values[i] << " times " << to_si << " (units to m/s2) times excitation.scale "
+           << record.scale << " is beyond the largest number (overflow) [" << DescribeLocation(in.file(), in.node()["file"])
+           << ": " << in.key_path("file") << "]";
+      FailRecordAt(record.path, i < samples.lines.size() ? samples.lines[i] : 0, rule.str());
+    }
+  }
   excitation->duration = static_cast<double>(count - 1) * samples.dt;
 }
 
@@ -412,7 +424,66 @@ void ReadSection(const SectionSpec& spec, const YAML::Node& node, const std::str
   }
 }
 
-const std::vector<std::string> kCoreKeys = {"name", "description", "body", "interface", "excitation", "simulation"};
+const std::vector<std::string> kCoreKeys = {"name", "description", "body", "interface", "excitation", "simulation", "limits"};
+
+void ReadLimits(MappingReader in, RunLimits* limits) {
+  limits->max_rows = in.number("max_rows", limits->max_rows);
+  in.require(limits->max_rows >= 1, "max_rows", "must be >= 1", limits->max_rows);
+  limits->max_events = in.number("max_events", limits->max_events);
+  in.require(limits->max_events >= 1, "max_events", "must be >= 1", limits->max_events);
+  limits->max_steps = in.number("max_steps", limits->max_steps);
+  in.require(limits->max_steps >= 1, "max_steps", "must be >= 1", limits->max_steps);
+  in.reject_unknown();
+}
+
+// The work the scenario asks for, bounded from its inputs before anything runs (run_limits.h): a
+// typo (0.001 written 1e-30, 1.4 Hz written 1.4e6) is refused with the numbers, not started to fail
+// after minutes or gigabytes; a run that means it raises the limit in `limits:`.
+void CheckWork(const YAML::Node& root, const std::string& file, const Scenario& scenario) {
+  const double end_time = scenario.excitation.end_time();
+  const double rows = end_time / scenario.simulation.output_dt;
+  if (!(rows <= scenario.limits.max_rows)) {
+    std::string rule = fmt::format("gives {:.3g} rows over the {:g} s of motion and tail (about {:.3g} GB of CSV)", rows,
+                                   end_time, rows * 300e-9);
+    if (const RecordExcitation* record = scenario.excitation.record()) {
+      rule += fmt::format(", the record's {} samples of dt {:g} s lasting {:g} s", record->acceleration.size(), record->sample_dt,
+                          scenario.excitation.duration);
+    }
+    rule += fmt::format("; at most {:g} (limits.max_rows raises it)", scenario.limits.max_rows);
+    // The node that gave output_dt, when one did (yaml-cpp's lookup of an absent key is an invalid node).
+    const bool given = root["simulation"].IsDefined() && root["simulation"].IsMap() && root["simulation"]["output_dt"].IsDefined();
+    if (!given) {
+      throw InputError(fmt::format("{}: simulation.output_dt (the default, {:g} s) {}", file, scenario.simulation.output_dt, rule));
+    }
+    FailAt(file, root["simulation"]["output_dt"], "simulation.output_dt", rule, fmt::format("{:g}", scenario.simulation.output_dt));
+  }
+  // A sine's events: a pulse is one and a record's are bounded by its samples (run_limits.h).
+  if (const auto* sine = std::get_if<SineExcitation>(&scenario.excitation.motion)) {
+    const double cycles = sine->frequency * sine->duration;
+    const double events = kEventsPerExcitationCycle * cycles;
+    if (!(events <= scenario.limits.max_events)) {
+      MappingReader excitation(root["excitation"], "excitation", file);
+      excitation.require(false, "frequency",
+                         fmt::format("gives {:.3g} excitation cycles over {:g} s, up to {:.3g} stick/slip events (about {:.3g} "
+                                     "GB of JSON); at most {:g} events (limits.max_events raises it)",
+                                     cycles, sine->duration, events, events * 190e-9, scenario.limits.max_events),
+                         sine->frequency);
+    }
+  }
+}
+
+// A name for a message: its characters that are not printable ASCII as \xNN (a newline, a NUL).
+std::string QuotedName(const std::string& name) {
+  std::string shown = "'";
+  for (unsigned char c : name.substr(0, 80)) {
+    if (c >= 0x20 && c < 0x7f) {
+      shown += static_cast<char>(c);
+    } else {
+      shown += fmt::format("\\x{:02x}", c);
+    }
+  }
+  return shown + (name.size() > 80 ? "...' (" + std::to_string(name.size()) + " characters)" : "'");
+}
 
 // Top-level keys other than the core ones are registered sections: "engines" holds one per engine.
 // Read before the core sections, so a misspelt `bdoy:` is named as itself, not as a missing body.
@@ -465,12 +536,7 @@ Override ParseOverride(const std::string& text) {
 
 Scenario LoadScenarioFromText(const std::string& text, const std::string& source_name, const std::string& base_dir,
                               const ScenarioSections& sections, const std::vector<Override>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& error) {
-    throw InputError(source_name + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML: " + error.msg);
-  }
+  YAML::Node root = LoadYamlDocument(text, source_name);
   if (!root.IsMap()) throw InputError(source_name + ": a scenario must be a mapping of keys (name, body, ...)");
   // Removals first, so `--unset interface.friction --set interface.yield_acceleration_g=0.1` and
   // a new friction law's keys apply to a file that had another law, in whatever order they are given.
@@ -480,30 +546,23 @@ Scenario LoadScenarioFromText(const std::string& text, const std::string& source
   for (const auto& override_value : overrides) {
     if (override_value.value != kRemoveKey) ApplyOverride(root, override_value);
   }
+  if (!overrides.empty()) CheckYamlDocument(root, source_name);  // the values --set gave
 
   Scenario scenario;
   scenario.source_file = source_name;
   ReadSections(root, source_name, sections, &scenario);
   MappingReader top(root, "", source_name);
   scenario.name = top.text("name", std::filesystem::path(source_name).stem().string());
-  if (scenario.name.empty() || scenario.name.find_first_of("/\\ ") != std::string::npos) {
-    top.fail("name", "must be a non-empty word without spaces or slashes (it names the output files)", "'" + scenario.name + "'");
+  if (const std::string rule = NameRuleBroken(scenario.name); !rule.empty()) {
+    top.fail("name", rule, QuotedName(scenario.name));
   }
   scenario.description = top.text("description", "");
   ReadBody(top.child("body", true), &scenario.body);
   ReadInterface(top.child("interface", true), &scenario.interface);
   ReadExcitation(top.child("excitation", true), base_dir, &scenario.excitation);
   ReadSimulation(top.child("simulation"), &scenario.simulation);
-  // The engines hold every output row in memory: a step that gives more rows than that could ever
-  // hold is a typo (0.001 written 1e-30), not a run that should start and fail.
-  const double rows = scenario.excitation.end_time() / scenario.simulation.output_dt;
-  if (rows > kMaxOutputRows) {
-    MappingReader simulation(root["simulation"], "simulation", source_name);
-    simulation.require(false, "output_dt",
-                       fmt::format("gives {:.3g} rows over the {:g} s of motion and tail; at most {:g}", rows,
-                                   scenario.excitation.end_time(), kMaxOutputRows),
-                       scenario.simulation.output_dt);
-  }
+  ReadLimits(top.child("limits"), &scenario.limits);
+  CheckWork(root, source_name, scenario);
   return scenario;
 }
 

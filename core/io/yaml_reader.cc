@@ -117,6 +117,17 @@ void MappingReader::require(bool ok, const std::string& key, const std::string& 
   fail(key, rule, error == std::errc() ? std::string(text, end) : std::string("?"));
 }
 
+void MappingReader::require_item(bool ok, const std::string& key, std::size_t index, const std::string& rule,
+                                 double value) const {
+  if (ok) return;
+  char text[64];
+  auto [end, error] = std::to_chars(text, text + sizeof text, value);
+  const YAML::Node list = node_.IsMap() ? node_[key] : YAML::Node();
+  const YAML::Node item = list.IsSequence() && index < list.size() ? list[index] : list;
+  FailAt(*file_, item, key_path(key) + "." + std::to_string(index), rule,
+         error == std::errc() ? std::string(text, end) : std::string("?"));
+}
+
 YAML::Node MappingReader::scalar_node(const std::string& key) {
   read_.insert(key);
   YAML::Node value = node_[key];

@@ -56,6 +56,8 @@ class MappingReader {
 
   // Rules on a value already read (they fail at the key's line).
   void require(bool ok, const std::string& key, const std::string& rule, double value) const;
+  // The same on item `index` of the list at `key`, failing at the item's own line (or at --set).
+  void require_item(bool ok, const std::string& key, std::size_t index, const std::string& rule, double value) const;
   [[noreturn]] void fail(const std::string& key, const std::string& rule, const std::string& value) const;
 
   // Throws for the first key that was never read: it is unknown here (with the nearest key read).

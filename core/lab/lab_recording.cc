@@ -13,6 +13,7 @@
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
 #include "core/io/records/record_reader.h"
+#include "core/io/yaml_document.h"
 #include "core/io/yaml_reader.h"
 
 namespace slidelab {
@@ -67,21 +68,18 @@ struct Sidecar {
   std::map<std::string, std::pair<std::string, YAML::Node>> units;   // channel -> (unit, node)
   std::map<std::string, YAML::Node> ignore;                          // file columns left out
   double time_offset = 0.0;
+  YAML::Node time_offset_node;  // where the sidecar gives it
   std::string description;
   bool synthetic = false;
 };
 
 Sidecar ReadSidecar(std::string_view text, const std::string& path) {
   Sidecar sidecar;
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& error) {
-    throw InputError(path + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML: " + error.msg);
-  }
+  const YAML::Node root = LoadYamlDocument(std::string(text), path);
   if (root.IsNull()) return sidecar;
   MappingReader top(root, "", path);
   sidecar.time_offset = top.number("time_offset", 0.0);
+  if (root["time_offset"].IsDefined()) sidecar.time_offset_node.reset(root["time_offset"]);
   sidecar.description = top.text("description", "");
   sidecar.synthetic = top.boolean("synthetic", false);
   auto string_map = [&](const std::string& key, std::map<std::string, std::pair<std::string, YAML::Node>>* out) {
@@ -153,6 +151,8 @@ LabRecording ParseLabRecording(std::string_view csv_text, const std::string& csv
   recording.description = sidecar.description;
   recording.synthetic = sidecar.synthetic;
 
+  // A spreadsheet's "CSV UTF-8" starts with a byte order mark, which is not part of the first column's name.
+  if (csv_text.starts_with("\xEF\xBB\xBF")) csv_text.remove_prefix(3);
   std::istringstream in{std::string(csv_text)};
   std::string line;
   std::size_t line_number = 0;
@@ -252,6 +252,7 @@ LabRecording ParseLabRecording(std::string_view csv_text, const std::string& csv
   }
 
   // Rows: complete, finite, time strictly increasing.
+  double previous_file_time = 0.0;  // s, before time_offset
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -276,7 +277,19 @@ LabRecording ParseLabRecording(std::string_view csv_text, const std::string& csv
                                             "' (NaN or infinite): cut or repair the row; gaps are not interpolated");
       }
       if (channel_of_column[c] == -2) {
-        const double t = value * time_to_si - recording.time_offset;
+        const double file_time = value * time_to_si;
+        const double t = file_time - recording.time_offset;
+        if (!std::isfinite(file_time)) {
+          FailLine(csv_path, line_number, "column '" + header[c] + "': '" + cell + "' " + recording.time_unit +
+                                              " is beyond the largest number in s (overflow)");
+        }
+        if (!recording.time.empty() && !(t > recording.time.back()) && file_time > previous_file_time) {
+          // The file's times increase; subtracting the offset rounded them together.
+          std::ostringstream rule;
+          rule << "time_offset " << recording.time_offset << " s is so large that the times " << previous_file_time << " s and "
+               << file_time << " s become equal once it is subtracted (double precision); give an offset near the times";
+          FailAt(sidecar_path, sidecar.time_offset_node, "time_offset", rule.str(), std::to_string(recording.time_offset));
+        }
         if (!recording.time.empty() && !(t > recording.time.back())) {
           std::ostringstream rule;
           rule << "time must increase: " << cell << " " << recording.time_unit << " follows "
@@ -284,9 +297,15 @@ LabRecording ParseLabRecording(std::string_view csv_text, const std::string& csv
           FailLine(csv_path, line_number, rule.str());
         }
         recording.time.push_back(t);
+        previous_file_time = file_time;
       } else {
         const int k = channel_of_column[c];
-        recording.channels[k].values.push_back(value * factors[k]);
+        const double si = value * factors[k];
+        if (!std::isfinite(si)) {
+          FailLine(csv_path, line_number, "column '" + header[c] + "': '" + cell + "' " + recording.channels[k].file_unit +
+                                              " is beyond the largest number in " + recording.channels[k].si_unit + " (overflow)");
+        }
+        recording.channels[k].values.push_back(si);
       }
     }
   }

@@ -36,4 +36,15 @@ double Scenario::rigid_yield_acceleration() const {
   return kStandardGravity * (static_friction() * std::cos(incline_rad()) - std::sin(incline_rad()));
 }
 
+std::string NameRuleBroken(const std::string& name) {
+  const std::string rule = "must be 1 to " + std::to_string(kMaxNameLength) +
+                           " letters, digits, '_', '-' or '.', not starting with '.' or '-' (it names the output files)";
+  if (name.empty() || name.size() > kMaxNameLength || name[0] == '.' || name[0] == '-') return rule;
+  for (unsigned char c : name) {
+    const bool ascii_word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!ascii_word && c != '_' && c != '-' && c != '.') return rule;
+  }
+  return "";
+}
+
 }  // namespace slidelab

@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/model/run_limits.h"
+
 namespace slidelab {
 
 // Standard gravity, m/s^2 (docs/physics.md).
@@ -147,6 +149,7 @@ struct Scenario {
   Excitation excitation;
   Simulation simulation;
   std::map<std::string, OptionMap> sections;  // registered extension sections, by section path
+  RunLimits limits;                           // the work it may ask for (run_limits.h)
 
   // Derived quantities every engine needs, in one place.
   double incline_rad() const;
@@ -158,5 +161,9 @@ struct Scenario {
   // mu at zero sliding speed (Coulomb: mu_s; velocity-dependent: slow).
   double static_friction() const;
 };
+
+// The rule a scenario or output name breaks (it names files: run_limits.h kMaxNameLength), or ""
+// when it keeps it.
+std::string NameRuleBroken(const std::string& name);
 
 }  // namespace slidelab

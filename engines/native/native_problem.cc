@@ -1,5 +1,11 @@
 #include "engines/native/native_problem.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/base/error.h"
 #include "core/model/body_model.h"
 #include "engines/native/slammer_flexible_result.h"
 
@@ -33,6 +39,18 @@ SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body) {
   settings.tolerance = scenario.simulation.tolerance;
   settings.end_time = scenario.excitation.end_time();
   settings.max_step = AutomaticMaxStep(body, scenario.excitation);
+  // The work, bounded before the run (run_limits.h): the solver's step is the output step cut into
+  // whole substeps no longer than max_step.
+  const double substeps = std::max(1.0, std::ceil(settings.output_dt / settings.max_step - 1e-9));
+  const double steps = settings.end_time / (settings.output_dt / substeps);
+  if (!(steps <= scenario.limits.max_steps)) {
+    throw InputError(fmt::format(
+        "{}: the native solver's step of {:.3g} s (at most a tenth of the body's shortest natural period, a "
+        "fiftieth of a sine's period, a record's sample step and simulation.output_dt) gives {:.3g} steps over the {:g} s "
+        "of motion and tail; at most {:g} (limits.max_steps raises it)",
+        scenario.source_file.empty() ? scenario.name : scenario.source_file, settings.output_dt / substeps, steps,
+        settings.end_time, scenario.limits.max_steps));
+  }
   return settings;
 }
 

@@ -62,7 +62,15 @@ PhysicsPlan BuildPhysicsPlan(const Scenario& scenario, double step, const std::s
   plan.step = step;
   plan.output_stride = OutputStride(scenario, step, step_key);
   plan.end_time = scenario.excitation.end_time();
-  plan.steps = static_cast<long>(std::floor(plan.end_time / step + 1e-9));
+  const double steps = std::floor(plan.end_time / step + 1e-9);
+  if (!(steps <= scenario.limits.max_steps)) {
+    std::ostringstream message;
+    message << scenario.source_file << ": " << step_key << " (" << step << " s) gives " << steps << " steps over the "
+            << plan.end_time << " s of motion and tail; at most " << scenario.limits.max_steps
+            << " (limits.max_steps raises it)";
+    throw InputError(message.str());
+  }
+  plan.steps = static_cast<long>(steps);
   return plan;
 }
 

@@ -101,6 +101,7 @@ RecordSamples ParseCosmosRecord(std::string_view text, const std::string& path, 
   double dt = 0.0;
   std::size_t real_header_line = 0;
   long npts = -1;
+  std::size_t npts_line = 0;
   int per_line = 0;
   int width = 0;
   RecordSamples record;
@@ -115,9 +116,17 @@ RecordSamples ParseCosmosRecord(std::string_view text, const std::string& path, 
       const std::vector<double> reals = ReadHeaderValues(&cursor, LeadingCount(line), path);
       if (reals.size() >= kSamplingIntervalEntry) dt = reals[kSamplingIntervalEntry - 1];
     } else if (lower.find("comment line(s) follow") != std::string::npos) {
-      for (long i = LeadingCount(line); i > 0; --i) cursor.Next(&line);
+      const long count = LeadingCount(line);
+      const std::size_t count_line = cursor.number();
+      for (long i = 0; i < count; ++i) {
+        if (!cursor.Next(&line)) {
+          FailRecordAt(path, count_line, "says " + std::to_string(count) + " comment lines follow but the file ends after " +
+                                             std::to_string(i));
+        }
+      }
     } else if (lower.find("acceleration pts") != std::string::npos) {
       npts = LeadingCount(line);
+      npts_line = cursor.number();
       if (npts <= 0) FailRecordAt(path, cursor.number(), "the point count before 'acceleration pts' must be > 0");
       if (!ParseFixedFormat(lower, &per_line, &width)) {
         FailRecordAt(path, cursor.number(), "the data line must give its Fortran format, e.g. 'Format=(8F10.5)'");
@@ -141,6 +150,13 @@ RecordSamples ParseCosmosRecord(std::string_view text, const std::string& path, 
     FailRecordAt(path, real_header_line, message.str());
   }
   record.dt = dt;
+  // A value takes at least a character: a count past the bytes left is a bad header, refused before
+  // anything is reserved for it.
+  const std::size_t bytes_left = text.size() - std::min(cursor.position(), text.size());
+  if (static_cast<unsigned long>(npts) > bytes_left + 1) {
+    FailRecordAt(path, npts_line, "the data line says " + std::to_string(npts) + " acceleration pts, more than the " +
+                                      std::to_string(bytes_left) + " bytes after it can hold");
+  }
   record.values.reserve(npts);
   // Fixed-width fields: values may fill their field and touch their neighbours.
   while (static_cast<long>(record.values.size()) < npts) {
@@ -161,6 +177,7 @@ RecordSamples ParseCosmosRecord(std::string_view text, const std::string& path, 
                                                 std::string(field) + "')");
       }
       record.values.push_back(value);
+      record.lines.push_back(cursor.number());
     }
   }
   return record;

@@ -60,6 +60,7 @@ RecordSamples ParseKnetRecord(std::string_view text, const std::string& path, do
                       LeadingNumber(rest.substr(6), &denominator, &after_denominator) && denominator != 0.0;
       if (!ok) FailRecordAt(path, line, "Scale Factor must read like '7845(gal)/8223790' (got '" + std::string(value) + "')");
       scale = numerator / denominator;
+      if (!std::isfinite(scale)) FailRecordAt(path, line, "Scale Factor overflows (got '" + std::string(value) + "')");
     }
   }
   if (frequency_line == 0) FailRecordAt(path, 0, "the K-NET header has no 'Sampling Freq(Hz)' line");
@@ -74,16 +75,29 @@ RecordSamples ParseKnetRecord(std::string_view text, const std::string& path, do
     FailRecordAt(path, frequency_line, message.str());
   }
   record.values.reserve((text.size() - pos) / 8);
-  ScanRecordNumbers(text.data() + pos, text.data() + text.size(), kHeaderLines + 1, path, &record.values);
+  ScanRecordNumbers(text.data() + pos, text.data() + text.size(), kHeaderLines + 1, path, &record.values,
+                    static_cast<std::size_t>(-1), &record.lines);
   if (record.values.empty()) FailRecordAt(path, 0, "the record holds no acceleration values");
-  // Counts times the scale factor, minus the mean: the counts carry the logger's offset.
+  // Counts times the scale factor, minus the mean: the counts carry the logger's offset. The mean is
+  // updated as it goes, so a sum of large values cannot overflow where the values and mean do not.
   double mean = 0.0;
-  for (double& value : record.values) {
-    value *= scale;
-    mean += value;
+  for (std::size_t i = 0; i < record.values.size(); ++i) {
+    const double count = record.values[i];
+    record.values[i] *= scale;
+    if (!std::isfinite(record.values[i])) {
+      std::ostringstream message;
+      message << "the count " << count << " times the Scale Factor (" << scale << " gal per count, line " << scale_line
+              << ") is beyond the largest number (overflow)";
+      FailRecordAt(path, record.lines[i], message.str());
+    }
+    mean += (record.values[i] - mean) / static_cast<double>(i + 1);
   }
-  mean /= static_cast<double>(record.values.size());
-  for (double& value : record.values) value -= mean;
+  for (std::size_t i = 0; i < record.values.size(); ++i) {
+    record.values[i] -= mean;
+    if (!std::isfinite(record.values[i])) {
+      FailRecordAt(path, record.lines[i], "the value minus the record's mean is beyond the largest number (overflow)");
+    }
+  }
   return record;
 }
 

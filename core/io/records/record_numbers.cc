@@ -28,7 +28,7 @@ void FailRecordAt(const std::string& path, std::size_t line, const std::string& 
 }
 
 const char* ScanRecordNumbers(const char* first, const char* last, std::size_t line, const std::string& path,
-                              std::vector<double>* out, std::size_t limit) {
+                              std::vector<double>* out, std::size_t limit, std::vector<std::size_t>* lines) {
   while (first < last) {
     const char c = *first;
     if (c == '\n') {
@@ -47,6 +47,7 @@ const char* ScanRecordNumbers(const char* first, const char* last, std::size_t l
     if (error != std::errc() || end == first) FailRecordAt(path, line, "not a number: " + Excerpt(first, last));
     if (!std::isfinite(value)) FailRecordAt(path, line, "not a finite number: " + Excerpt(first, last));
     out->push_back(value);
+    if (lines) lines->push_back(line);
     first = end;
   }
   return last;

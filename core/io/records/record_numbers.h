@@ -14,9 +14,11 @@ namespace slidelab {
 
 // Appends every number in [first, last) to *out. `line` is the line number of `first`; newlines in
 // the range advance it, so an error names the line of the bad value. Stops early (returning the
-// position reached) once out->size() reaches `limit`; returns `last` otherwise.
+// position reached) once out->size() reaches `limit`; returns `last` otherwise. When `lines` is given,
+// the line of each number is appended to it.
 const char* ScanRecordNumbers(const char* first, const char* last, std::size_t line, const std::string& path,
-                              std::vector<double>* out, std::size_t limit = static_cast<std::size_t>(-1));
+                              std::vector<double>* out, std::size_t limit = static_cast<std::size_t>(-1),
+                              std::vector<std::size_t>* lines = nullptr);
 
 // Reads the one number that [first, last) starts with (after blanks; a leading '+' allowed) into
 // *value and returns the position after it. Throws "path:line: not a number: 'x'" when none starts

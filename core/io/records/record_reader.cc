@@ -74,6 +74,7 @@ RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, 
                            "); time and acceleration in two columns are format: time-series");
     }
     record.values.push_back(value);
+    record.lines.push_back(line);
   });
   RequireSamples(record, path);
   return record;
@@ -91,7 +92,7 @@ RecordSamples ParseAt2Record(std::string_view text, const std::string& path, dou
     pos = end + 1;
   }
   const std::string header = Lower(std::string(header4));
-  long npts = -1;
+  double npts = -1.0;
   double dt = 0.0;
   auto number_after = [&](const std::string& key, double* value) {
     std::size_t at = header.find(key);
@@ -106,7 +107,7 @@ RecordSamples ParseAt2Record(std::string_view text, const std::string& path, dou
   };
   double npts_value = 0.0;
   if (number_after("npts", &npts_value) && number_after("dt", &dt)) {
-    npts = static_cast<long>(npts_value);
+    npts = npts_value;
   } else {
     std::vector<double> leading;
     try {
@@ -116,8 +117,17 @@ RecordSamples ParseAt2Record(std::string_view text, const std::string& path, dou
       leading.clear();
     }
     if (leading.size() < 2) Fail(path, 4, "AT2 header line 4 must give NPTS and DT (got '" + std::string(header4) + "')");
-    npts = static_cast<long>(leading[0]);
+    npts = leading[0];
     dt = leading[1];
+  }
+  // Each value takes at least a digit and a separator: a count past the bytes left is a bad header,
+  // refused before anything is reserved for it.
+  const double bytes_left = static_cast<double>(text.size() - pos);
+  if (!(npts >= 0.0) || npts != std::floor(npts) || npts > bytes_left) {
+    std::ostringstream message;
+    message << "the AT2 header's NPTS (" << npts << ") must be a whole number of values that the " << bytes_left
+            << " bytes after the header can hold";
+    Fail(path, 4, message.str());
   }
   RequireDt(dt, path + ":4", "the AT2 header's DT must be > 0");
   if (given_dt > 0.0 && std::abs(given_dt - dt) > 1e-9 * dt) {
@@ -128,10 +138,11 @@ RecordSamples ParseAt2Record(std::string_view text, const std::string& path, dou
   }
   RecordSamples record;
   record.dt = dt;
-  record.values.reserve(npts > 0 ? npts : 0);
-  ParseNumbers(text.data() + pos, text.data() + text.size(), 5, path, &record.values);
-  if (static_cast<long>(record.values.size()) != npts) {
-    Fail(path, 4, "the AT2 header says NPTS = " + std::to_string(npts) + " but the file holds " +
+  record.values.reserve(static_cast<std::size_t>(npts));
+  ScanRecordNumbers(text.data() + pos, text.data() + text.size(), 5, path, &record.values, static_cast<std::size_t>(-1),
+                    &record.lines);
+  if (static_cast<double>(record.values.size()) != npts) {
+    Fail(path, 4, "the AT2 header says NPTS = " + std::to_string(static_cast<long>(npts)) + " but the file holds " +
                       std::to_string(record.values.size()) + " values");
   }
   RequireSamples(record, path);
@@ -171,16 +182,27 @@ RecordSamples ParseCsvRecord(std::string_view text, const std::string& path, dou
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    std::vector<double> row;
-    ParseNumbers(line.data(), line.data() + line.size(), line_number, path, &row);
-    if (row.size() != columns) {
-      Fail(path, line_number, "expected " + std::to_string(columns) + " values, found " + std::to_string(row.size()));
+    std::vector<std::string> cells = SplitCsvLine(line);
+    if (cells.size() == columns + 1 && Trim(cells.back()).empty()) cells.pop_back();  // a trailing comma
+    if (cells.size() != columns) {
+      Fail(path, line_number, "expected " + std::to_string(columns) + " values, found " + std::to_string(cells.size()));
+    }
+    // One number per cell, read whole: "1.0.0" or "1-2" is not two values.
+    std::vector<double> row(columns);
+    for (std::size_t index = 0; index < columns; ++index) {
+      const std::string cell = Trim(cells[index], " \t\"");
+      const char* first = cell.data();
+      const char* last = first + cell.size();
+      if (first == last || ScanOneNumber(first, last, line_number, path, &row[index]) != last) {
+        Fail(path, line_number, "column " + std::to_string(index + 1) + " must hold one number, read whole (got '" + cell + "')");
+      }
     }
     times.push_back(row[time_column]);
     lines.push_back(line_number);
     record.values.push_back(row[acc_column]);
   }
   RequireSamples(record, path);
+  record.lines = lines;
   record.dt = UniformTimeStep(times, lines, given_dt, path, "csv time column");
   return record;
 }

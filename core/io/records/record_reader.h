@@ -17,6 +17,7 @@ struct RecordSamples {
   std::vector<double> values;  // in the file's units, one per sample, from t = 0
   double dt = 0.0;             // s
   std::optional<RecordUnits> units;  // set when the file states its units (K-NET, COSMOS)
+  std::vector<std::size_t> lines;    // the file line of each value, for a rule checked after reading
 };
 
 // `given_dt` is the scenario's dt (0 = not given). A column record needs it; an AT2's header dt wins

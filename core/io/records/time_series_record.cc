@@ -1,4 +1,6 @@
 // Two-column records: time (s) and acceleration a line, as many loggers and spreadsheets export them.
+#include <utility>
+
 #include "core/io/records/record_numbers.h"
 #include "core/io/records/record_reader.h"
 
@@ -36,6 +38,7 @@ RecordSamples ParseTimeSeriesRecord(std::string_view text, const std::string& pa
   });
   if (record.values.empty()) FailRecordAt(path, 0, "the record holds no acceleration values");
   record.dt = UniformTimeStep(times, lines, given_dt, path, "time column");
+  record.lines = std::move(lines);
   return record;
 }
 

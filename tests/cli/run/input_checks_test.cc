@@ -217,8 +217,8 @@ TEST_F(InputChecks, InputThatThrewAsAFailedRunIsBadInput) {
   const std::string scenario = Write("s.yaml", kSineScenario);
   const auto step = RunSlidelab("run " + scenario + " --engines newmark --set simulation.output_dt=1e-300 --out " + Out());
   EXPECT_EQ(step.exit_code, kExitBadInput) << step.output;
-  EXPECT_NE(step.output.find("s.yaml: --set: simulation.output_dt: gives 1e+300 rows over the 1 s of motion and tail; at most "
-                             "1e+08 (got 1e-300)"),
+  EXPECT_NE(step.output.find("s.yaml: --set: simulation.output_dt: gives 1e+300 rows over the 1 s of motion and tail (about "
+                             "3e+293 GB of CSV); at most 1e+07 (limits.max_rows raises it) (got 1e-300)"),
             std::string::npos)
       << step.output;
   const std::string file = Write("a_file", "");
@@ -265,6 +265,31 @@ TEST_F(InputChecks, NameKeepsAVariantApartAndReplacingAnotherScenarioWarns) {
     const auto help = RunSlidelab(std::string(verb) + " --help");
     EXPECT_NE(help.output.find("--name"), std::string::npos) << verb << ": " << help.output;
   }
+}
+
+// Issue #17: a spreadsheet's "CSV UTF-8" manifest starts with a byte order mark, which was read as
+// part of the first column's name ("unknown manifest column"); the batch now runs it.
+TEST_F(InputChecks, AManifestWithAByteOrderMarkRuns) {
+  const std::string record = std::string(SLIDELAB_SOURCE_DIR) + "/data/records/CapeMendocino1992_PET-000";
+  const std::string manifest = Write("m.csv", "\xEF\xBB\xBFid,record,dt,ky_g,engine\npet," + record + ",0.02,0.1,newmark\n");
+  const std::string base = Write("s.yaml", kSineScenario);
+  const auto run = RunSlidelab("batch " + manifest + " --scenario " + base + " --out " + Out() + " --no-progress");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("unknown manifest column"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(fs::path(Out()) / "results.csv"));
+}
+
+// Issue #17: what ended as exit 4 (a yaml-cpp conversion, std::bad_alloc) is bad input, exit 2.
+TEST_F(InputChecks, AListKeyAndAFolderAreBadInputNotAFailedRun) {
+  const std::string scenario = Write("s.yaml", std::string(kSineScenario) + "? [a, b]\n: 1\n");
+  const auto key = RunSlidelab("run " + scenario + " --engines newmark --out " + Out());
+  EXPECT_EQ(key.exit_code, kExitBadInput) << key.output;
+  EXPECT_NE(key.output.find("s.yaml:10: <top level>: a key must be a single word (got a list)"), std::string::npos) << key.output;
+  fs::create_directories(dir_ / "folder.yaml");
+  const auto folder = RunSlidelab("run " + (dir_ / "folder.yaml").string() + " --engines newmark --out " + Out());
+  EXPECT_EQ(folder.exit_code, kExitBadInput) << folder.output;
+  EXPECT_NE(folder.output.find("folder.yaml: is a folder, not a scenario file"), std::string::npos) << folder.output;
+  EXPECT_FALSE(fs::exists(Out()));
 }
 
 }  // namespace
