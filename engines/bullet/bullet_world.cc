@@ -246,6 +246,8 @@ BulletWorld::~BulletWorld() = default;
 
 WorldState BulletWorld::Initial() const { return impl_->Read(false); }
 
+double BulletWorld::velocity_clamp() const { return impl_->body->getMaxCoordinateVelocity(); }
+
 WorldState BulletWorld::Step(const StepCommand& command) {
   Impl& m = *impl_;
   // Bullet saves a kinematic body's state once per stepSimulation call: the table's pose at the end

@@ -17,6 +17,7 @@ class BulletWorld : public PhysicsWorld {
 
   WorldState Initial() const override;
   WorldState Step(const StepCommand& command) override;
+  double velocity_clamp() const override;  // btMultiBody's maximum coordinate velocity
 
  private:
   struct Impl;

@@ -1,5 +1,8 @@
 #include "engines/physics/channel_recorder.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace slidelab {
 
 namespace {
@@ -53,6 +56,17 @@ void ChannelRecorder::RecordStep(long k, const WorldState& before, const WorldSt
     momentum_rate += masses_.sum() * base_mean_vel + masses_.dot(mean_vel);
   }
   energy_gravity_ += plan_.gravity_along * momentum_rate * h;
+  max_abs_input_ = std::max(max_abs_input_, std::abs(energy_input_));
+}
+
+double ChannelRecorder::EnergyResidual(const WorldState& after) const {
+  const double strain = masses_.size() > 0 ? 0.5 * after.plate_disp.dot(plan_.stiffness * after.plate_disp) : 0.0;
+  return energy_input_ + energy_gravity_ - (KineticEnergy(plan_.base_mass, masses_, after) - initial_kinetic_) -
+         (strain - initial_strain_) - energy_damping_ - energy_friction_;
+}
+
+double ChannelRecorder::EnergyScale() const {
+  return max_abs_input_ + std::abs(energy_friction_) + std::abs(energy_damping_) + std::abs(energy_gravity_);
 }
 
 void ChannelRecorder::AppendRow(double t, const WorldState& before, const WorldState& after,

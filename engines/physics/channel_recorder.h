@@ -22,6 +22,13 @@ class ChannelRecorder {
   void RecordStep(long k, const WorldState& before, const WorldState& after, const StepCommand& command,
                   double table_vel_before, bool sticking);
 
+  // After RecordStep(k, before, after, ...): the energy balance's residual at `after` (J, the native
+  // definition: input + gravity - kinetic and strain gained - damping - friction), and its scale (J,
+  // the largest |input| so far plus |friction|, |damping| and |gravity| now, as the summary's plus
+  // gravity's work on a slope).
+  double EnergyResidual(const WorldState& after) const;
+  double EnergyScale() const;
+
  private:
   void AppendRow(double t, const WorldState& before, const WorldState& after, double table_vel_before,
                  bool sticking);
@@ -34,6 +41,7 @@ class ChannelRecorder {
   double table_start_ = 0.0, base_start_ = 0.0;
   double energy_input_ = 0.0, energy_damping_ = 0.0, energy_friction_ = 0.0, energy_gravity_ = 0.0;
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0;
+  double max_abs_input_ = 0.0;
   std::vector<double> row_;
 };
 

@@ -1,8 +1,11 @@
 #include "engines/physics/physics_engine.h"
 
+#include <iostream>
+
 #include "core/model/table_motion.h"
 #include "engines/physics/physics_capabilities.h"
 #include "engines/physics/physics_run.h"
+#include "engines/physics/physics_validity.h"
 
 namespace slidelab {
 
@@ -13,7 +16,11 @@ std::optional<std::string> PhysicsEngine::CannotRun(const Scenario& scenario) co
 
 Result PhysicsEngine::DoRun(const Scenario& scenario) const {
   const std::unique_ptr<PhysicsWorldFactory> factory = MakeWorldFactory(scenario);
-  const PhysicsPlan plan = BuildPhysicsPlan(scenario, factory->step(), "engines." + name() + ".step");
+  const std::string step_key = "engines." + name() + ".step";
+  const PhysicsPlan plan = BuildPhysicsPlan(scenario, factory->step(), step_key);
+  // Before the run, on stderr and in the result, so a run that goes on to fail says why it may have.
+  const std::string coarse = CoarseStepWarning(scenario, plan, step_key);
+  if (!coarse.empty()) std::cerr << "slidelab: warning: " << name() << ": " << coarse << "\n";
   const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
   const double table_vel_start = (table.displacement(plan.step) - table.displacement(0.0)) / plan.step;
   Result result = MakeResult(name(), scenario);
@@ -27,6 +34,7 @@ Result PhysicsEngine::DoRun(const Scenario& scenario) const {
   info["channels"] = PhysicsChannelNotes(plan);
   info["slip_starts"] = stats.slip_starts;
   factory->AddAfterRun(&info);
+  if (!coarse.empty()) info["warnings"].push_back(coarse);
   result.engine_info = info;
   return result;
 }

@@ -6,6 +6,7 @@
 #include "core/base/error.h"
 #include "core/model/run_limits.h"
 #include "engines/physics/channel_recorder.h"
+#include "engines/physics/physics_validity.h"
 #include "engines/physics/stick_slip_emulation.h"
 
 namespace slidelab {
@@ -38,6 +39,7 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
   WorldState state = world->Initial();
   StepCommand command;
   double table_now = table.displacement(0.0);
+  PhysicsValidity validity(plan, world->velocity_clamp(), table_now, state.base_pos);
   double table_vel_before = (table.displacement(h) - table_now) / h;
   bool sticking = true;
   // One step past the last row, which needs the step after it for its accelerations and forces.
@@ -54,6 +56,7 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
     CheckState(next, t_next);
     ++stats.steps;
     recorder.RecordStep(k, state, next, command, table_vel_before, sticking);
+    validity.Check(t_next, next, table_next, recorder.EnergyResidual(next), recorder.EnergyScale());
 
     if (!plan.fixed_base) {
       const double sliding_vel = next.base_vel - command.table_vel;

@@ -19,7 +19,7 @@ struct PhysicsRunStats {
 
 // Runs `world` (built from `plan`) and appends rows and events to `result` (laid out for the plan's
 // plates). Throws RunError naming the time and the state when the engine's state is not finite or runs
-// away.
+// away, and naming the time and the check when the result stops being the model's (physics_validity.h).
 PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, PhysicsWorld* world, Result* result);
 
 // What every physics engine's result records of how the channels were obtained.

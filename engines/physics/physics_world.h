@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
+
 namespace slidelab {
 
 // What the driver prescribes for one step.
@@ -33,6 +35,9 @@ class PhysicsWorld {
   // The state at t = 0 (forces zero).
   virtual WorldState Initial() const = 0;
   virtual WorldState Step(const StepCommand& command) = 0;
+  // m/s, the speed at which the engine clamps a joint's velocity (Bullet's btMultiBody: 100 m/s), or
+  // infinity when it has none: a velocity held there is the clamp's, not the body's.
+  virtual double velocity_clamp() const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace slidelab

@@ -16,6 +16,7 @@ if(SLIDELAB_COMPILED_PHYSICS_ENGINES)
   slidelab_add_test(physics_engine_agreement_test physics/physics_engine_agreement_test.cc)
   slidelab_add_test(physics_capabilities_test physics/physics_capabilities_test.cc)
   slidelab_add_test(physics_energy_test physics/physics_energy_test.cc)
+  slidelab_add_test(physics_validity_test physics/physics_validity_test.cc)
 endif()
 # What only one adapter does, under its own switch.
 if(SLIDELAB_WITH_ODE)

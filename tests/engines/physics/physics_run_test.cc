@@ -25,12 +25,30 @@ class GluedWorld : public PhysicsWorld {
     state_.base_vel = command.table_vel;
     state_.interface_force = mass_ * (state_.base_vel - previous_vel) / step_;
     state_.normal_force = mass_ * kStandardGravity;
+    state_.in_contact = true;
     if (++steps == poison_at) state_.base_vel = std::numeric_limits<double>::quiet_NaN();
+    if (from_step >= 0 && steps >= from_step) {
+      switch (fault) {
+        case Fault::kNone: break;
+        case Fault::kLift:
+          state_.normal_force = 0.0;
+          state_.in_contact = false;
+          break;
+        case Fault::kCreateEnergy: state_.interface_force = 0.0; break;  // moves with the table, no force doing it
+        case Fault::kClampPlate: break;
+        case Fault::kDriftFromTable: state_.base_pos += 2e-3 * static_cast<double>(steps - from_step + 1); break;
+      }
+    }
     return state_;
   }
   StepCommand last;
   long steps = 0;
   long poison_at = -1;
+  // From step `from_step` on, what goes wrong (the checks of physics_validity.h), one at a time.
+  long from_step = -1;
+  enum class Fault { kNone, kLift, kCreateEnergy, kClampPlate, kDriftFromTable } fault = Fault::kNone;
+  double clamp = std::numeric_limits<double>::infinity();
+  double velocity_clamp() const override { return clamp; }
 
  private:
   double mass_, step_;
@@ -94,6 +112,76 @@ TEST(PhysicsRun, ANonFiniteStateStopsTheRunWithTheTime) {
     EXPECT_NE(message.find("non-finite physics engine state at t = 0.5 s"), std::string::npos) << message;
     EXPECT_NE(message.find("base velocity nan"), std::string::npos) << message;
   }
+}
+
+// Runs the glued world with `fault` from step 5000 (t = 0.5 s) on; the RunError's message, or "".
+std::string FailureOf(GluedWorld::Fault fault, const std::string& condition = "free") {
+  Scenario scenario = RigidBlock();
+  if (condition == "fixed") scenario.interface.condition = InterfaceCondition::kFixed;
+  const PhysicsPlan plan = BuildPhysicsPlan(scenario, 1e-4, "engines.test.step");
+  const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+  GluedWorld world(2.0, plan.step, (table.displacement(plan.step) - table.displacement(0.0)) / plan.step);
+  world.fault = fault;
+  world.from_step = 5000;
+  Result result = MakeResult("test", scenario);
+  try {
+    RunPhysics(plan, table, &world, &result);
+  } catch (const RunError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(PhysicsValidity, ASoundRunPassesEveryCheck) {
+  EXPECT_EQ(FailureOf(GluedWorld::Fault::kNone), "");
+  EXPECT_EQ(FailureOf(GluedWorld::Fault::kNone, "fixed"), "");
+}
+
+// The 1e5 m/s2 table: both engines let the base leave it (normal force 0) and exited 0.
+TEST(PhysicsValidity, ABaseOffTheTableStopsTheRunAfterTenSteps) {
+  const std::string message = FailureOf(GluedWorld::Fault::kLift);
+  // Steps 5000 to 5010 lifted: the eleventh, ending at t = 0.501 s, is one more than allowed.
+  EXPECT_NE(message.find("physics engine result not valid at t = 0.501 s: the base is off the table or lifted: for 11 steps"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("with 0 N (no contact), under 0.5 of the 19.6133 N of its weight"), std::string::npos) << message;
+}
+
+// A base moving with the table but with no force moving it creates the table's kinetic energy from
+// nothing: the balance's residual grows with it (Bullet on stiff bodies: 1e3 to 1e6 of its scale).
+TEST(PhysicsValidity, AnEnergyResidualBeyondItsBoundStopsTheRun) {
+  const std::string message = FailureOf(GluedWorld::Fault::kCreateEnergy);
+  EXPECT_NE(message.find("physics engine result not valid at t = 0.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("the energy balance's residual is"), std::string::npos) << message;
+  EXPECT_NE(message.find("(input, friction, damping and gravity work; at most 0.1)"), std::string::npos) << message;
+}
+
+// Bullet pins joint velocities at 100 m/s: a velocity held there is the clamp's.
+TEST(PhysicsValidity, AVelocityAtTheEnginesClampStopsTheRun) {
+  Scenario scenario = RigidBlock();
+  const PhysicsPlan plan = BuildPhysicsPlan(scenario, 1e-4, "engines.test.step");
+  const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
+  GluedWorld world(2.0, plan.step, (table.displacement(plan.step) - table.displacement(0.0)) / plan.step);
+  world.clamp = 0.3;  // m/s: the table's 2 / (2 pi) = 0.318 m/s peak reaches it
+  Result result = MakeResult("test", scenario);
+  try {
+    RunPhysics(plan, table, &world, &result);
+    FAIL() << "expected RunError";
+  } catch (const RunError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("the base's velocity"), std::string::npos) << message;
+    EXPECT_NE(message.find("m/s is at the engine's clamp of 0.3 m/s"), std::string::npos) << message;
+  }
+}
+
+// A welded base slid 2,549 m under Bullet.
+TEST(PhysicsValidity, AWeldedBaseMovingOnTheTableStopsTheRun) {
+  const std::string message = FailureOf(GluedWorld::Fault::kDriftFromTable, "fixed");
+  // The first drifted step, 5000, ends at t = 0.5 s 2 mm off.
+  EXPECT_NE(message.find("physics engine result not valid at t = 0.5 s: the welded base moved 0.002 m on the table (the "
+                         "weld allows 0.001 m)"),
+            std::string::npos)
+      << message;
 }
 
 }  // namespace
