@@ -33,11 +33,27 @@ void BM_Engine(benchmark::State& state, const char* engine, const char* file) {
   state.counters["rows"] = static_cast<double>(solver.Run(scenario).rows());
 }
 
+// The same with a progress callback, as `run` passes one on a terminal (cli/common/engine_progress.h):
+// set against BM_Engine, the cost of reporting progress.
+void BM_EngineWithProgress(benchmark::State& state, const char* engine, const char* file) {
+  const Scenario& scenario = ReferenceStudy(file);
+  const Engine& solver = EngineRegistry::Global().Get(engine);
+  long reports = 0;
+  for (auto _ : state) {
+    Result result = solver.Run(scenario, [&reports](double, double) { ++reports; });
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+  state.counters["reports_per_run"] = static_cast<double>(reports) / static_cast<double>(state.iterations());
+}
+
 // On a shared, noisy machine the fastest repetition is the steadiest figure: with
 // --benchmark_repetitions=N the aggregates include it beside the mean and median.
 double Fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
 
 BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
+BENCHMARK_CAPTURE(BM_EngineWithProgress, coupled_free_study, "coupled", "botero_romo_free.yaml")
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Fastest);
 BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")

@@ -3,7 +3,7 @@
 # wrong direction fails to compile.
 #
 #   base     errors, atomic file writing, text reading and splitting, child processes, progress bar,
-#            memory reuse
+#            run progress, memory reuse
 #   model    Scenario, friction, body model, table motion, Result, summary, extension sections
 #   records  record formats and their numbers (io/records)
 #   io       YAML, scenario loading and JSON, result CSV/JSON reading and writing
@@ -17,7 +17,7 @@
 #   analytic closed forms (used by the tests)
 
 slidelab_layer(NAME base FOLDER core/base
-  SOURCES atomic_file.cc child_process.cc memory_reuse.cc progress_bar.cc text_file.cc text_split.cc
+  SOURCES atomic_file.cc child_process.cc memory_reuse.cc progress_bar.cc run_progress.cc text_file.cc text_split.cc
   DEPENDS Threads::Threads)
 slidelab_generated_header(slidelab_base ${CMAKE_CURRENT_SOURCE_DIR}/base/version.h.in core/base/version.h)
 

@@ -345,6 +345,7 @@ SolverStats Solver::Run() {
       }
     }
     AppendRow();
+    if (settings_.progress) settings_.progress->At(state_.t);
   }
   rows_.Flush();
   return stats_;

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "core/base/run_progress.h"
 #include "core/model/body_model.h"
 #include "core/model/result.h"
 #include "core/model/scenario.h"
@@ -29,6 +30,7 @@ struct SolverSettings {
   double tolerance = 1e-9;   // relative and absolute error per step of the Runge-Kutta slip phases
   double max_step = 0.0;     // s, cap on the internal step (0: chosen from the body and the motion)
   double event_time_tolerance = 1e-12;  // s, how closely a switch is located
+  RunProgress* progress = nullptr;       // told the time of every output row, when given
 };
 
 struct SolverStats {

@@ -26,12 +26,13 @@ bool SumIsFinite(const std::vector<double>& values) {
 
 }  // namespace
 
-Result Engine::Run(std::shared_ptr<const Scenario> scenario) const {
+Result Engine::Run(std::shared_ptr<const Scenario> scenario, const RunProgress::Callback& progress) const {
   if (auto reason = CannotRun(*scenario)) {
     throw UnsupportedError("engine " + name() + " cannot run scenario " + scenario->name + ": " + *reason);
   }
   const auto start = std::chrono::steady_clock::now();
-  Result result = DoRun(*scenario);
+  RunProgress reporter(progress, scenario->excitation.end_time());
+  Result result = DoRun(*scenario, reporter);
   result.scenario = std::move(scenario);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The last guard before any file: no non-finite value reaches an output. A column is scanned

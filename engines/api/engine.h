@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/base/run_progress.h"
 #include "core/model/result.h"
 #include "core/model/scenario.h"
 
@@ -24,12 +25,16 @@ class Engine {
   // Throws UnsupportedError with CannotRun's reason; RunError for a non-finite or runaway state
   // (the message names the time and the channel). Sets the result's wall time and attaches the
   // scenario: this overload shares `scenario` itself with the Result (run several engines on one
-  // scenario without copying it), the other shares one copy of it.
-  Result Run(std::shared_ptr<const Scenario> scenario) const;
-  Result Run(const Scenario& scenario) const { return Run(std::make_shared<const Scenario>(scenario)); }
+  // scenario without copying it), the other shares one copy of it. `progress`, when given, hears
+  // the simulated time reached of the scenario's end time as the run goes (RunProgress).
+  Result Run(std::shared_ptr<const Scenario> scenario, const RunProgress::Callback& progress = {}) const;
+  Result Run(const Scenario& scenario, const RunProgress::Callback& progress = {}) const {
+    return Run(std::make_shared<const Scenario>(scenario), progress);
+  }
 
  protected:
-  virtual Result DoRun(const Scenario& scenario) const = 0;
+  // `progress`: At(simulated time) as the run goes (a default one reports nothing).
+  virtual Result DoRun(const Scenario& scenario, RunProgress& progress) const = 0;
 };
 
 }  // namespace slidelab

@@ -18,10 +18,11 @@ class CoupledEngine : public Engine {
   }
 
  protected:
-  Result DoRun(const Scenario& scenario) const override {
+  Result DoRun(const Scenario& scenario, RunProgress& progress) const override {
     if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerFlexible(name(), scenario);
     const SlidingProblem problem = NativeProblem(scenario);
-    const SolverSettings settings = NativeSettings(scenario, problem.body);
+    SolverSettings settings = NativeSettings(scenario, problem.body);
+    settings.progress = &progress;
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
     Result result = MakeResult(name(), scenario);
     const SolverStats stats = SolveSliding(problem, table, settings, &result);

@@ -22,13 +22,15 @@ class DecoupledEngine : public Engine {
   }
 
  protected:
-  Result DoRun(const Scenario& scenario) const override {
+  Result DoRun(const Scenario& scenario, RunProgress& progress) const override {
     if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerFlexible(name(), scenario);
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
     // 1. The body on a fixed base.
     SlidingProblem fixed = NativeProblem(scenario);
     fixed.fixed_base = true;
-    const SolverSettings settings = NativeSettings(scenario, fixed.body);
+    SolverSettings settings = NativeSettings(scenario, fixed.body);
+    settings.progress = &progress;
+    progress.BeginPass(0, 2);
     Result body_result = MakeResult(name(), scenario);
     const SolverStats body_stats = SolveSliding(fixed, table, settings, &body_result);
     // 2. The rigid block under the equivalent motion.
@@ -38,6 +40,7 @@ class DecoupledEngine : public Engine {
     block_result.channels = StandardChannels(0);
     block_result.columns.assign(block_result.channels.size(), {});
     SolverStats block_stats;
+    progress.BeginPass(1, 2);
     if (fixed.body.size() > 0) {
       // The fixed-base propagation is exact over any span inside a table segment, so the states it
       // keeps need not be as dense as the solver's step: one per output row bounds the memory (a

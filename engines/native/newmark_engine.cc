@@ -17,10 +17,11 @@ class NewmarkEngine : public Engine {
   }
 
  protected:
-  Result DoRun(const Scenario& scenario) const override {
+  Result DoRun(const Scenario& scenario, RunProgress& progress) const override {
     if (scenario.simulation.scheme == IntegrationScheme::kSlammer) return SlammerNewmark(name(), scenario);
     const SlidingProblem problem = RigidProblem(scenario);
-    const SolverSettings settings = NativeSettings(scenario, problem.body);
+    SolverSettings settings = NativeSettings(scenario, problem.body);
+    settings.progress = &progress;
     const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
     Result rigid = MakeResult(name(), scenario);
     rigid.channels = StandardChannels(0);

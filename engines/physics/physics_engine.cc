@@ -11,7 +11,7 @@ std::optional<std::string> PhysicsEngine::CannotRun(const Scenario& scenario) co
   return AdapterCannotRun(scenario);
 }
 
-Result PhysicsEngine::DoRun(const Scenario& scenario) const {
+Result PhysicsEngine::DoRun(const Scenario& scenario, RunProgress& progress) const {
   const std::unique_ptr<PhysicsWorldFactory> factory = MakeWorldFactory(scenario);
   const PhysicsPlan plan = BuildPhysicsPlan(scenario, factory->step(), "engines." + name() + ".step");
   const TableMotion table = TableMotion::FromExcitation(scenario.excitation);
@@ -21,7 +21,7 @@ Result PhysicsEngine::DoRun(const Scenario& scenario) const {
   {
     // The world is gone before AddAfterRun: an engine may report at tear-down.
     const std::unique_ptr<PhysicsWorld> world = factory->MakeWorld(plan, table.displacement(0.0), table_vel_start);
-    stats = RunPhysics(plan, table, world.get(), &result);
+    stats = RunPhysics(plan, table, world.get(), &result, &progress);
   }
   nlohmann::ordered_json info = factory->Describe(plan);
   info["channels"] = PhysicsChannelNotes(plan);

@@ -41,7 +41,7 @@ class PhysicsEngine : public Engine {
   virtual std::unique_ptr<PhysicsWorldFactory> MakeWorldFactory(const Scenario& scenario) const = 0;
 
  private:
-  Result DoRun(const Scenario& scenario) const final;
+  Result DoRun(const Scenario& scenario, RunProgress& progress) const final;
 };
 
 }  // namespace slidelab

@@ -29,7 +29,8 @@ void CheckState(const WorldState& state, double t) {
 
 }  // namespace
 
-PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, PhysicsWorld* world, Result* result) {
+PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, PhysicsWorld* world, Result* result,
+                           RunProgress* progress) {
   const double h = plan.step;
   StickSlipEmulation friction(plan.static_friction, plan.kinetic_friction);
   ChannelRecorder recorder(plan, table, result);
@@ -66,6 +67,7 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
     state = next;
     table_now = table_next;
     table_vel_before = command.table_vel;
+    if (progress) progress->At(t_next);
   }
   return stats;
 }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/run_progress.h"
 #include "core/model/result.h"
 #include "core/model/table_motion.h"
 #include "engines/physics/physics_plan.h"
@@ -19,8 +20,9 @@ struct PhysicsRunStats {
 
 // Runs `world` (built from `plan`) and appends rows and events to `result` (laid out for the plan's
 // plates). Throws RunError naming the time and the state when the engine's state is not finite or runs
-// away.
-PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, PhysicsWorld* world, Result* result);
+// away. `progress`, when given, is told the time of every step.
+PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, PhysicsWorld* world, Result* result,
+                           RunProgress* progress = nullptr);
 
 // What every physics engine's result records of how the channels were obtained.
 nlohmann::ordered_json PhysicsChannelNotes(const PhysicsPlan& plan);

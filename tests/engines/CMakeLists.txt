@@ -1,6 +1,7 @@
 slidelab_add_test(native_closed_form_test native/native_closed_form_test.cc)
 slidelab_add_test(native_invariants_test native/native_invariants_test.cc)
 slidelab_add_test(engine_test api/engine_test.cc)
+slidelab_add_test(engine_progress_test api/engine_progress_test.cc)
 
 # The physics engines' tests are parameterized over the compiled physics engines (from the registry)
 # and sit under their switches: a build without any has no such tests (rather than tests that skip

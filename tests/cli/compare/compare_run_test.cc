@@ -33,7 +33,7 @@ class RefusingEngine : public Engine {
   }
 
  protected:
-  Result DoRun(const Scenario&) const override { throw RunError("the refusing engine must never run"); }
+  Result DoRun(const Scenario&, RunProgress&) const override { throw RunError("the refusing engine must never run"); }
 };
 
 class CompareRunWithStubEngines : public ::testing::Test {

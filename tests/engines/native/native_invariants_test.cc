@@ -182,7 +182,7 @@ class NanEngine : public Engine {
   std::optional<std::string> CannotRun(const Scenario&) const override { return std::nullopt; }
 
  protected:
-  Result DoRun(const Scenario& scenario) const override {
+  Result DoRun(const Scenario& scenario, RunProgress&) const override {
     Result result = MakeResult(name(), scenario);
     std::vector<double> row(result.channels.size(), 0.0);
     result.AppendRow(row.data());
