@@ -3,7 +3,8 @@
 # library below it.
 set(sources
   common/gnuplot.cc common/overlay_plot.cc common/result_plot.cc
-  common/output_name.cc common/record_readout.cc common/scenario_options.cc common/summary_table.cc
+  common/engine_progress.cc common/output_name.cc common/record_readout.cc common/scenario_options.cc
+  common/summary_table.cc common/verb_flags.cc
   run/run_command.cc
   inspect/check_command.cc inspect/engines_command.cc inspect/modes_command.cc inspect/modes_report.cc
   compare/compare_command.cc compare/compare_plots.cc compare/compare_report.cc compare/compare_run.cc

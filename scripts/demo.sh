@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 build/slidelab run scenarios/botero_romo_fixed.yaml scenarios/botero_romo_free.yaml \
-  --engines coupled,decoupled,newmark --out out --plot
+  --engines coupled,decoupled,newmark --out out --plots
 # The compare report of the reference study (free and fixed): out/botero_romo_free.compare.md and plots.
 build/slidelab compare scenarios/botero_romo_free.yaml scenarios/botero_romo_fixed.yaml --out out
 # The fixed and free runs side by side (docs/render.md).

@@ -14,7 +14,7 @@ PACKAGES=(
   libfmt-dev                                # formatting of CSV and tables
   libgtest-dev libgmock-dev                 # the test suite
   libbenchmark-dev                          # bench/
-  gnuplot-nox fonts-dejavu-core             # run --plot and compare plots (pngcairo needs a font)
+  gnuplot-nox fonts-dejavu-core             # run --plots and compare plots (pngcairo needs a font)
   libbullet-dev                             # the bullet engine (double-precision libraries)
   libode-dev                                # the ode engine
   libosmesa6-dev                            # off-screen rendering (render/: Mesa llvmpipe, no GPU)

@@ -16,7 +16,7 @@ void AddBatchCommand(CLI::App& app, Action* action) {
   command->add_option("--threads", options->threads, "worker threads (default: every core)");
   command->add_option("--shard", *shard, "i/N: run only the rows whose index (from 0) mod N is i (Slurm job arrays)");
   command->add_flag("--series", options->series, "also write each case's time series CSV and JSON under DIR/series/");
-  command->add_flag("!--no-progress", options->progress, "no progress bar even on a terminal");
+  AddProgressFlag(command, &options->progress);
   command->callback([action, options, shard] {
     *action = [options, shard] {
       if (!shard->empty()) ParseShard(*shard, &options->shard_index, &options->shard_count);

@@ -33,4 +33,11 @@ void AddScenarioOptions(CLI::App* command, ScenarioOptions* options);
 // The --unset removals and the --set values, for LoadScenario; throws InputError for a malformed one.
 std::vector<Override> ScenarioOverrides(const ScenarioOptions& options);
 
+// The flags every verb spells alike (cli/common/verb_flags.cc). --plots / --no-plots on each verb
+// that draws plots, `*plots` its default; the old --plot and --no-plot are still accepted, hidden,
+// with a one-line note on stderr, until slidelab 0.2.0 (docs/outputs.md: Renamed).
+void AddPlotsFlags(CLI::App* command, bool* plots, const std::string& what);
+// --no-progress on each verb that shows progress lines on a terminal.
+void AddProgressFlag(CLI::App* command, bool* progress);
+
 }  // namespace slidelab::cli

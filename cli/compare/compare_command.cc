@@ -1,4 +1,4 @@
-// slidelab compare SCENARIO [SCENARIO2] [--engines a,b] [--reference coupled] [--out DIR] [--no-plots]
+// slidelab compare SCENARIO [SCENARIO2] [--engines a,b] [--reference coupled] [--out DIR] [--no-plots] [--no-progress]
 #include <iostream>
 
 #include "cli/common/commands.h"
@@ -36,7 +36,8 @@ struct CompareOptions {
   std::string engines = EveryEngine();
   std::string reference;  // empty: the scenario's compare.reference
   std::string out = "out";
-  bool no_plots = false;
+  bool plots = true;
+  bool progress = true;  // a line per engine on a terminal
   std::string name;  // --name: the outputs' name instead of the scenario's
   ScenarioOptions scenario;
 };
@@ -102,11 +103,11 @@ int Compare(const CompareOptions& options) {
   }
 
   std::vector<CompareRun> runs;
-  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out));
+  for (const auto& scenario : scenarios) runs.push_back(CompareScenario(EngineRegistry::Global(), scenario, options.reference, engines, options.out, options.progress));
 
-  const bool plots = !options.no_plots && HaveGnuplot();
+  const bool plots = options.plots && HaveGnuplot();
   for (auto& run : runs) {
-    if (options.no_plots) run.plots_note = "Plots not drawn (--no-plots).";
+    if (!options.plots) run.plots_note = "Plots not drawn (--no-plots).";
     else if (!plots) run.plots_note = "Plots not drawn: gnuplot is not installed (apt-get install gnuplot-nox).";
     else run.plots = DrawComparePlots(run, options.out);
   }
@@ -118,7 +119,7 @@ int Compare(const CompareOptions& options) {
                               : DrawScenarioOverlay(runs[0], runs[1], options.out);
     for (auto& run : runs) run.plots.insert(run.plots.end(), overlay.begin(), overlay.end());
   }
-  if (!plots && !options.no_plots) std::cerr << "slidelab: warning: gnuplot not installed; no plots drawn\n";
+  if (!plots && options.plots) std::cerr << "slidelab: warning: gnuplot not installed; no plots drawn\n";
 
   int exit_code = kExitOk;
   for (const auto& run : runs) {
@@ -147,7 +148,8 @@ void AddCompareCommand(CLI::App& app, Action* action) {
   command->add_option("--reference", options->reference,
                       "engine the others are compared against (default: the scenario's compare.reference, coupled)");
   command->add_option("--out", options->out, "output folder")->capture_default_str();
-  command->add_flag("--no-plots", options->no_plots, "skip the PNG plots (gnuplot)");
+  AddPlotsFlags(command, &options->plots, "draw the PNG plots");
+  AddProgressFlag(command, &options->progress);
   AddOutputNameOption(command, &options->name);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Compare(*options); }; });

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli/common/engine_progress.h"
 #include "cli/common/output_name.h"
 #include "core/base/error.h"
 #include "core/io/result_writer.h"
@@ -13,12 +14,12 @@
 namespace slidelab::cli {
 
 EngineOutcome RunCompareEngine(const EngineRegistry& registry, std::shared_ptr<const Scenario> scenario,
-                               const std::string& engine_name, const std::string& out_dir) {
+                               const std::string& engine_name, const std::string& out_dir, bool progress) {
   EngineOutcome outcome;
   outcome.engine = engine_name;
   try {
     const Engine& engine = registry.Get(engine_name);
-    Result result = engine.Run(std::move(scenario));
+    Result result = RunWithProgress(engine, std::move(scenario), progress);
     outcome.summary = Summarize(result);
     WarnIfReplacingOtherScenario(ResultJsonPath(out_dir, result.scenario->name, engine_name), *result.scenario);
     const WrittenFiles files = WriteResult(result, *outcome.summary, out_dir);
@@ -60,7 +61,7 @@ void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario,
 }
 
 CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference,
-                           const std::vector<std::string>& listed, const std::string& out_dir) {
+                           const std::vector<std::string>& listed, const std::string& out_dir, bool progress) {
   CheckCompareInput(registry, scenario, reference);
   CompareRun run;
   run.scenario = scenario;
@@ -75,7 +76,7 @@ CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scena
     if (name != run.reference) engines.push_back(name);
   }
   for (const auto& name : engines) {
-    run.engines.push_back(RunCompareEngine(registry, shared_scenario, name, out_dir));
+    run.engines.push_back(RunCompareEngine(registry, shared_scenario, name, out_dir, progress));
     const EngineOutcome& outcome = run.engines.back();
     std::cerr << scenario.name << " / " << name << ": "
               << (outcome.status == EngineStatus::kRan ? "ran" : outcome.reason) << "\n";

@@ -16,8 +16,9 @@ namespace slidelab::cli {
 // Runs `engine_name` on the scenario and writes its run files into out_dir. An engine that is not
 // compiled in or cannot run the scenario (UnsupportedError) is skipped with its reason; a run that
 // fails (RunError) is reported as failed. Never replaced by another engine.
+// `progress`: the engine's progress line on a terminal (cli/common/engine_progress.h).
 EngineOutcome RunCompareEngine(const EngineRegistry& registry, std::shared_ptr<const Scenario> scenario,
-                               const std::string& engine_name, const std::string& out_dir);
+                               const std::string& engine_name, const std::string& out_dir, bool progress = false);
 
 // Checks what compare reads from the scenario and the command line before anything runs: a known
 // reference engine, a zoom window that ends after it starts, and a low-pass cut-off below the
@@ -30,6 +31,6 @@ void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario,
 // does, UnsupportedError (exit 3) when the
 // reference was skipped and RunError (exit 4) when its run failed: then nothing can be compared.
 CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference,
-                           const std::vector<std::string>& listed, const std::string& out_dir);
+                           const std::vector<std::string>& listed, const std::string& out_dir, bool progress = false);
 
 }  // namespace slidelab::cli

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_progress.h"
 #include "cli/common/output_name.h"
 #include "cli/common/record_readout.h"
 #include "core/base/error.h"
@@ -35,6 +36,7 @@ struct RenderOptions {
   double exaggerate = 1.0;
   int msaa = 4;
   bool frames = false;
+  bool progress = true;  // the engines' and the frames' progress lines on a terminal
   std::optional<double> still;
   std::string name;  // --name: the output's name instead of the scenario's
   ScenarioOptions scenario;
@@ -152,7 +154,7 @@ int Render(const RenderOptions& options) {
     const Scenario& scenario = *shared_scenario;
     for (const auto& engine_name : engines) {
       try {
-        results.push_back(EngineRegistry::Global().Get(engine_name).Run(shared_scenario));
+        results.push_back(RunWithProgress(EngineRegistry::Global().Get(engine_name), shared_scenario, options.progress));
         std::cerr << "ran " << scenario.name << " with " << engine_name << " (" << results.back().wall_time_s << " s)\n";
       } catch (const UnsupportedError& error) {
         std::cerr << "slidelab: skipped: " << error.what() << "\n";
@@ -182,7 +184,7 @@ int Render(const RenderOptions& options) {
   output.slow_motion = options.slow_motion;
   output.samples = options.msaa;
   output.png_frames = options.frames;
-  output.progress = true;  // drawn only when stderr is a terminal
+  output.progress = options.progress;  // drawn only when stderr is a terminal
   const std::string stem = OutputStem(results);
   if (options.still) {
     const std::string png = (std::filesystem::path(options.out) / fmt::format("{}.t{:g}.png", stem, *options.still)).string();
@@ -220,6 +222,7 @@ void AddRenderCommand(CLI::App& app, Action* action) {
   command->add_option("--still", options->still, "write only the frame at time T (s) as DIR/<name>.t<T>.png")
       ->excludes(frames);
   AddOutputNameOption(command, &options->name);
+  AddProgressFlag(command, &options->progress);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Render(*options); }; });
 }

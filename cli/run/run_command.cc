@@ -1,8 +1,9 @@
-// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plot]
+// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plots] [--no-progress]
 #include <filesystem>
 #include <iostream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_progress.h"
 #include "cli/common/output_name.h"
 #include "cli/common/record_readout.h"
 #include "cli/common/result_plot.h"
@@ -21,7 +22,8 @@ struct RunOptions {
   std::vector<std::string> scenarios;
   std::string engines = "coupled,decoupled,newmark";
   std::string out = "out";
-  bool plot = false;
+  bool plots = false;
+  bool progress = true;  // a line per engine on a terminal
   std::string name;  // --name: the outputs' name instead of the scenario's
   ScenarioOptions scenario;
 };
@@ -50,13 +52,13 @@ int Run(const RunOptions& options) {
     for (const auto& engine_name : engines) {
       try {
         const Engine& engine = registry.Get(engine_name);
-        const Result result = engine.Run(shared_scenario);
+        const Result result = RunWithProgress(engine, shared_scenario, options.progress);
         const Summary summary = Summarize(result);
         WarnIfReplacingOtherScenario(ResultJsonPath(options.out, scenario.name, engine_name), scenario);
         const WrittenFiles files = WriteResult(result, summary, options.out);
         std::cerr << "wrote " << files.csv << " and " << files.json << " (" << result.rows() << " rows, "
                   << result.wall_time_s << " s)\n";
-        if (options.plot) {
+        if (options.plots) {
           const std::string png = (std::filesystem::path(options.out) / (scenario.name + "." + engine_name + ".png")).string();
           PlotResult(result, png);
           std::cerr << "wrote " << png << "\n";
@@ -85,7 +87,8 @@ void AddRunCommand(CLI::App& app, Action* action) {
   command->add_option("--engines", options->engines, "comma-separated engines (slidelab engines lists them)")
       ->capture_default_str();
   command->add_option("--out", options->out, "output folder")->capture_default_str();
-  command->add_flag("--plot", options->plot, "also write DIR/<name>.<engine>.png (sliding and accelerations; needs gnuplot)");
+  AddPlotsFlags(command, &options->plots, "also write DIR/<name>.<engine>.png (sliding and accelerations)");
+  AddProgressFlag(command, &options->progress);
   AddOutputNameOption(command, &options->name);
   AddScenarioOptions(command, &options->scenario);
   command->callback([action, options] { *action = [options] { return Run(*options); }; });

@@ -1,11 +1,12 @@
 // slidelab validate SCENARIO... --lab REC.csv... [--engines a,b] [--out DIR] [--band-pass LO,HI]
-//   [--max-lag S] [--max-nrmse X] [--no-plot] [--calibrate path,path,... [--fit-engine E] [--fit-channels c,c]]
+//   [--max-lag S] [--max-nrmse X] [--no-plots] [--no-progress] [--calibrate path,path,... [--fit-engine E] [--fit-channels c,c]]
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_progress.h"
 #include "cli/common/output_name.h"
 #include "cli/common/overlay_plot.h"
 #include "cli/validate/validation_report.h"
@@ -33,7 +34,8 @@ struct ValidateOptions {
   std::string band_pass;
   double max_lag = 0.5;
   double max_nrmse = 0.0;  // 0: no check
-  bool no_plot = false;
+  bool plots = true;
+  bool progress = true;  // a line per engine run on a terminal (not per calibration trial)
   std::string name;  // --name: prefixes the outputs, so a second validation does not replace the first
   ScenarioOptions scenario;
   CalibrationRequest calibration;
@@ -75,11 +77,12 @@ struct Input {
 };
 
 EngineComparison RunOne(const Engine& engine, const Scenario& driven, const ProcessedRecording& processed,
-                        const ValidationReport& report, std::vector<OverlayChannel>* overlay, int* exit_code) {
+                        const ValidationReport& report, bool progress, std::vector<OverlayChannel>* overlay,
+                        int* exit_code) {
   EngineComparison out;
   out.engine = engine.name();
   try {
-    const Result result = engine.Run(driven);
+    const Result result = RunWithProgress(engine, std::make_shared<const Scenario>(driven), progress);
     out.wall_time_s = result.wall_time_s;
     out.comparison = CompareRun(result, processed.channels, processed.recording->dt, report.max_lag, report.sliding_window);
     for (const auto& channel : processed.channels) {
@@ -134,8 +137,8 @@ int Validate(const ValidateOptions& options) {
     request.max_lag = options.max_lag;
     calibration = PrepareCalibration(request, input.scenario_files, overrides, input.scenarios, input.processed);
   }
-  const bool plot = !options.no_plot && HaveGnuplot();
-  if (!options.no_plot && !plot) std::cerr << "slidelab: plots skipped: gnuplot is not installed (apt-get install gnuplot-nox)\n";
+  const bool plot = options.plots && HaveGnuplot();
+  if (options.plots && !plot) std::cerr << "slidelab: plots skipped: gnuplot is not installed (apt-get install gnuplot-nox)\n";
 
   int exit_code = kExitOk;
   std::vector<std::pair<std::string, std::function<void()>>> plots;  // drawn once every number is known
@@ -161,7 +164,7 @@ int Validate(const ValidateOptions& options) {
       std::vector<OverlayChannel> overlay;
       EngineComparison e;
       try {
-        e = RunOne(registry.Get(name), driven, input.processed[i], report, &overlay, &exit_code);
+        e = RunOne(registry.Get(name), driven, input.processed[i], report, options.progress, &overlay, &exit_code);
       } catch (const UnsupportedError& error) {  // not compiled in
         e.engine = name;
         e.skipped_reason = error.what();
@@ -185,7 +188,7 @@ int Validate(const ValidateOptions& options) {
     for (std::size_t i = 0; i < input.recordings.size(); ++i) {
       std::vector<OverlayChannel> overlay;
       EngineComparison e = RunOne(engine, DriveWithRecording(fit.calibrated[i], input.processed[i]), input.processed[i],
-                                  report, &overlay, &exit_code);
+                                  report, options.progress, &overlay, &exit_code);
       e.calibrated = true;
       add_plot(&e, report.recordings[i], std::move(overlay));
       report.recordings[i].engines.push_back(std::move(e));
@@ -243,7 +246,8 @@ void AddValidateCommand(CLI::App& app, Action* action) {
   command->add_option("--band-pass", options->band_pass, "LOW,HIGH: zero-phase band-pass of the table acceleration, Hz");
   command->add_option("--max-lag", options->max_lag, "s, the lag search range (+-)")->capture_default_str();
   command->add_option("--max-nrmse", options->max_nrmse, "fail (exit 1) when any compared channel's NRMSE exceeds this");
-  command->add_flag("--no-plot", options->no_plot, "do not draw the overlay plots");
+  AddPlotsFlags(command, &options->plots, "draw the overlay plots");
+  AddProgressFlag(command, &options->progress);
   command->add_option("--name", options->name,
                       "prefix the outputs with NAME. (NAME.validation.md, NAME.validation.json and the plots), so "
                       "another validation does not replace them");

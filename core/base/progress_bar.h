@@ -1,5 +1,6 @@
 #pragma once
-// The one progress bar of the program (batch cases, render frames): a line on stderr redrawn about
+// The one progress bar of the program (batch cases, render frames, an engine's simulated time in
+// run, compare, validate and render: cli/common/engine_progress.h): a line on stderr redrawn about
 // five times a second from its own thread, so a slow item does not freeze it, and only when stderr
 // is a terminal: a log file or a pipe gets no carriage returns, whoever asks for the bar.
 
@@ -28,6 +29,7 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void Advance() { done_.fetch_add(1, std::memory_order_relaxed); }  // one item done; from any thread
+  void Set(std::size_t done) { done_.store(done, std::memory_order_relaxed); }  // `done` items done; from any thread
   void Finish();  // draws the final state and ends the line (once)
 
   static bool StderrIsTerminal();
