@@ -25,10 +25,16 @@ std::string Number(double value) {
   return buffer;
 }
 
+// The header before max_abs_sliding_m was added (slidelab 0.1.0): a results.csv it began is resumed
+// in its own columns, so upgrading in the middle of a batch loses nothing.
+constexpr const char* kHeaderBeforeRename =
+    "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
+    "ky_kmax,wall_time_s,status,message";
+
 }  // namespace
 
 const char* ResultsHeader() {
-  return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
+  return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_abs_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
          "ky_kmax,wall_time_s,status,message";
 }
 
@@ -48,7 +54,8 @@ ResultsFile::ResultsFile(const std::string& dir) {
     while (std::getline(in, line)) {
       ++line_number;
       if (line_number == 1) {
-        if (line != ResultsHeader()) {
+        old_columns_ = line == kHeaderBeforeRename;
+        if (line != ResultsHeader() && !old_columns_) {
           throw InputError(path_ + ":1: not a slidelab batch results file (its header differs); use another --out");
         }
         continue;
@@ -76,9 +83,11 @@ void ResultsFile::Append(const ResultRow& row) {
   std::string line = CsvCell(row.id) + "," + CsvCell(row.record) + "," + row.engine + "," + row.polarity + "," +
                      Number(row.ky_g) + ",";
   if (row.status == "ok") {
-    line += Number(row.permanent_sliding) + "," + Number(row.max_sliding) + ",";
+    // max_abs_sliding_m, then the same under its old name max_sliding_m (until slidelab 0.2.0).
+    line += Number(row.permanent_sliding) + "," + (old_columns_ ? "" : Number(row.max_sliding) + ",") +
+            Number(row.max_sliding) + ",";
   } else {
-    line += ",,";
+    line += old_columns_ ? ",," : ",,,";
   }
   line += Number(row.pga_g) + "," + Number(row.pgv) + "," + Number(row.arias) + "," + Number(row.d5_95) + "," +
           (row.ky_kmax >= 0.0 ? Number(row.ky_kmax) : std::string()) + "," + Number(row.wall_time_s) + "," +

@@ -30,7 +30,8 @@ const char* ResultsHeader();
 class ResultsFile {
  public:
   // Opens (creating) DIR/results.csv. A last line without its newline (a crash mid-row) is dropped;
-  // throws InputError when the file is not a batch's results file.
+  // throws InputError when the file is not a batch's results file. One begun before the column
+  // max_abs_sliding_m was added is resumed in its own columns.
   explicit ResultsFile(const std::string& dir);
   ~ResultsFile();
   ResultsFile(const ResultsFile&) = delete;
@@ -46,6 +47,7 @@ class ResultsFile {
   std::string path_;
   int fd_ = -1;
   std::set<std::string> done_;
+  bool old_columns_ = false;  // the file was begun before max_abs_sliding_m: its rows keep their columns
   std::mutex mutex_;
 };
 

@@ -38,7 +38,7 @@ void PrintSummaryTable(const std::vector<RunSummary>& runs, std::ostream& out) {
       {"first slip time (s)", [&](const RunSummary& r) {
          return r.summary.first_slip_time ? number(*r.summary.first_slip_time, "{:.4f}") : std::string("-"); }},
       {"table acc at first slip (m/s2)", [&](const RunSummary& r) {
-         return r.summary.yield_table_acc ? number(*r.summary.yield_table_acc, "{:.3f}") : std::string("-"); }},
+         return r.summary.table_acc_at_first_slip ? number(*r.summary.table_acc_at_first_slip, "{:.3f}") : std::string("-"); }},
       {"rigid yield acc (m/s2)", [&](const RunSummary& r) { return number(r.summary.rigid_yield_acc, "{:.3f}"); }},
       {"peak |base acc| (m/s2)", [&](const RunSummary& r) { return number(Lookup(r.summary.peak_abs_acc, "base_acc"), "{:.3f}"); }},
   };

@@ -223,7 +223,8 @@ nlohmann::ordered_json CompareJson(const CompareRun& run) {
       e["sliding_peak_to_peak_m"] = s.sliding_peak_to_peak;
       e["slip_episodes"] = s.slip_episodes;
       for (const char* channel : {"energy_input", "energy_transmitted", "energy_friction"}) {
-        e[std::string(channel) + "_J"] = FinalValue(*outcome.result, channel);
+        e[std::string(channel) + "_j"] = FinalValue(*outcome.result, channel);
+        e[std::string(channel) + "_J"] = e[std::string(channel) + "_j"];  // the old name, until slidelab 0.2.0
       }
     }
     if (outcome.metrics) {

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
 #include "core/io/scenario_loader.h"
+#include "core/model/summary.h"
 
 namespace slidelab {
 
@@ -175,18 +177,104 @@ void ReadCsv(const std::string& csv_path, const nlohmann::json& units, Result* r
   if (result->rows() < 2) throw InputError(csv_path + ": the result CSV must hold at least two rows of data");
 }
 
-}  // namespace
-
-Result ReadResult(const std::string& json_path, const ScenarioSections& sections) {
-  const std::string text = ReadTextFile(json_path, "result JSON");
-  nlohmann::json j;
+// The result JSON's text (into *text) and its keys (Json: ordered_json keeps the file's order).
+template <typename Json>
+Json ParseResultJson(const std::string& json_path, std::string* text) {
+  *text = ReadTextFile(json_path, "result JSON");
+  Json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = Json::parse(*text);
   } catch (const nlohmann::json::parse_error& error) {
     const std::size_t at = error.byte > 0 ? error.byte - 1 : 0;
-    throw InputError(json_path + ":" + LineColumn(text, at) + ": not valid JSON (" + error.what() + ")");
+    throw InputError(json_path + ":" + LineColumn(*text, at) + ": not valid JSON (" + error.what() + ")");
   }
   if (!j.is_object()) throw InputError(json_path + ":1:1: a result JSON must be an object of keys (engine, csv, scenario, ...)");
+  return j;
+}
+
+// A summary key under its name or, in a JSON written before the rename, its old name.
+const nlohmann::ordered_json& SummaryKey(const nlohmann::ordered_json& j, const std::string& name, const std::string& path) {
+  if (j.contains(name)) return j[name];
+  for (const RenamedKey& key : RenamedSummaryKeys()) {
+    if (key.name == name && j.contains(key.old_name)) return j[key.old_name];
+  }
+  std::string old_name;
+  for (const RenamedKey& key : RenamedSummaryKeys()) {
+    if (key.name == name) old_name = std::string(" (or its old name '") + key.old_name + "')";
+  }
+  throw InputError(path + ":1:1: key '" + name + "'" + old_name + " is required in a slidelab result's summary");
+}
+
+double SummaryNumber(const nlohmann::ordered_json& j, const std::string& name, const std::string& path,
+                     const std::string& text) {
+  const nlohmann::ordered_json& value = SummaryKey(j, name, path);
+  if (!value.is_number()) {
+    throw InputError(path + ":" + KeyLocation(text, name) + ": key '" + name + "' must be a number (got " + value.dump() + ")");
+  }
+  return value.get<double>();
+}
+
+std::optional<double> SummaryNumberOrNull(const nlohmann::ordered_json& j, const std::string& name, const std::string& path,
+                                          const std::string& text) {
+  if (SummaryKey(j, name, path).is_null()) return std::nullopt;
+  return SummaryNumber(j, name, path, text);
+}
+
+std::vector<std::pair<std::string, double>> SummaryNumbers(const nlohmann::ordered_json& j, const std::string& name,
+                                                           const std::string& path, const std::string& text) {
+  const nlohmann::ordered_json& value = SummaryKey(j, name, path);
+  std::vector<std::pair<std::string, double>> numbers;
+  if (value.is_object()) {
+    for (const auto& [channel, number] : value.items()) {
+      if (!number.is_number()) break;
+      numbers.emplace_back(channel, number.get<double>());
+    }
+  }
+  if (!value.is_object() || numbers.size() != value.size()) {
+    throw InputError(path + ":" + KeyLocation(text, name) + ": key '" + name +
+                     "' must be a mapping of channel names to numbers (got " + value.dump() + ")");
+  }
+  return numbers;
+}
+
+}  // namespace
+
+Summary ReadSummary(const std::string& json_path) {
+  std::string text;
+  const nlohmann::ordered_json j = ParseResultJson<nlohmann::ordered_json>(json_path, &text);
+  Summary s;
+  s.permanent_sliding = SummaryNumber(j, "permanent_sliding_m", json_path, text);
+  const nlohmann::ordered_json& ended = SummaryKey(j, "ended_sticking", json_path);
+  if (!ended.is_boolean()) {
+    throw InputError(json_path + ":" + KeyLocation(text, "ended_sticking") + ": key 'ended_sticking' must be true or false (got " +
+                     ended.dump() + ")");
+  }
+  s.ended_sticking = ended.get<bool>();
+  s.max_abs_sliding = SummaryNumber(j, "max_abs_sliding_m", json_path, text);
+  s.sliding_peak_to_peak = SummaryNumber(j, "sliding_peak_to_peak_m", json_path, text);
+  s.slip_episodes = static_cast<int>(SummaryNumber(j, "slip_episodes", json_path, text));
+  s.first_slip_time = SummaryNumberOrNull(j, "first_slip_time_s", json_path, text);
+  s.table_acc_at_first_slip = SummaryNumberOrNull(j, "table_acc_at_first_slip_mps2", json_path, text);
+  s.rigid_yield_acc = SummaryNumber(j, "rigid_yield_acc_mps2", json_path, text);
+  s.peak_abs_acc = SummaryNumbers(j, "peak_abs_acc_mps2", json_path, text);
+  s.peak_rod_stress = SummaryNumber(j, "peak_rod_stress_pa", json_path, text);
+  s.energy_final = SummaryNumbers(j, "energy_totals_j", json_path, text);
+  s.max_abs_residual = SummaryNumber(j, "max_abs_energy_residual_j", json_path, text);
+  s.relative_residual = SummaryNumber(j, "relative_energy_residual", json_path, text);
+  const nlohmann::ordered_json& frequencies = SummaryKey(j, "natural_frequencies_hz", json_path);
+  for (const auto& value : frequencies) {
+    if (!value.is_number()) {
+      throw InputError(json_path + ":" + KeyLocation(text, "natural_frequencies_hz") +
+                       ": key 'natural_frequencies_hz' must be a list of numbers (got " + frequencies.dump() + ")");
+    }
+    s.natural_frequencies_hz.push_back(value.get<double>());
+  }
+  return s;
+}
+
+Result ReadResult(const std::string& json_path, const ScenarioSections& sections) {
+  std::string text;
+  const nlohmann::json j = ParseResultJson<nlohmann::json>(json_path, &text);
   Result result;
   result.engine = RequiredString(j, "engine", json_path, text);
   const std::string csv_name = RequiredString(j, "csv", json_path, text);

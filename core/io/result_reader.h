@@ -7,6 +7,7 @@
 
 #include "core/model/result.h"
 #include "core/model/scenario_sections.h"
+#include "core/model/summary.h"
 
 namespace slidelab {
 
@@ -15,5 +16,10 @@ namespace slidelab {
 // kind, a row with the wrong number of fields, a field that is not a finite number, a time base that
 // does not increase.
 Result ReadResult(const std::string& json_path, const ScenarioSections& sections);
+
+// The summary keys of a result JSON (SummaryToJson), each read under its name or, in a JSON written
+// before a rename, its old name (RenamedSummaryKeys), so old results keep reading. Throws InputError
+// naming the file and the key for one missing under both names or not of its type.
+Summary ReadSummary(const std::string& json_path);
 
 }  // namespace slidelab

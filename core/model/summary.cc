@@ -24,7 +24,7 @@ Summary Summarize(const Result& result) {
   }
   if (summary.first_slip_time) {
     const TableMotion table = TableMotion::FromExcitation(result.scenario->excitation);
-    summary.yield_table_acc = table.acceleration(*summary.first_slip_time);
+    summary.table_acc_at_first_slip = table.acceleration(*summary.first_slip_time);
   }
   summary.rigid_yield_acc = result.scenario->rigid_yield_acceleration();
   for (std::size_t c = 0; c < result.channels.size(); ++c) {
@@ -52,26 +52,47 @@ Summary Summarize(const Result& result) {
   return summary;
 }
 
+const std::vector<RenamedKey>& RenamedSummaryKeys() {
+  static const std::vector<RenamedKey> keys = {
+      {"permanent_sliding_m", "permanent_sliding"},
+      {"max_abs_sliding_m", "max_abs_sliding"},
+      {"sliding_peak_to_peak_m", "sliding_peak_to_peak"},
+      {"first_slip_time_s", "first_slip_time"},
+      {"table_acc_at_first_slip_mps2", "yield_table_acc"},
+      {"rigid_yield_acc_mps2", "rigid_yield_acc"},
+      {"peak_abs_acc_mps2", "peak_abs_acc"},
+      {"peak_rod_stress_pa", "peak_rod_stress"},
+      {"energy_totals_j", "energy_totals"},
+      {"max_abs_energy_residual_j", "max_abs_energy_residual"},
+  };
+  return keys;
+}
+
 nlohmann::ordered_json SummaryToJson(const Summary& s) {
   nlohmann::ordered_json j;
-  j["permanent_sliding"] = s.permanent_sliding;
+  j["permanent_sliding_m"] = s.permanent_sliding;
   j["ended_sticking"] = s.ended_sticking;
-  j["max_abs_sliding"] = s.max_abs_sliding;
-  j["sliding_peak_to_peak"] = s.sliding_peak_to_peak;
+  j["max_abs_sliding_m"] = s.max_abs_sliding;
+  j["sliding_peak_to_peak_m"] = s.sliding_peak_to_peak;
   j["slip_episodes"] = s.slip_episodes;
-  j["first_slip_time"] = s.first_slip_time ? nlohmann::ordered_json(*s.first_slip_time) : nlohmann::ordered_json();
-  j["yield_table_acc"] = s.yield_table_acc ? nlohmann::ordered_json(*s.yield_table_acc) : nlohmann::ordered_json();
-  j["rigid_yield_acc"] = s.rigid_yield_acc;
+  j["first_slip_time_s"] = s.first_slip_time ? nlohmann::ordered_json(*s.first_slip_time) : nlohmann::ordered_json();
+  j["table_acc_at_first_slip_mps2"] =
+      s.table_acc_at_first_slip ? nlohmann::ordered_json(*s.table_acc_at_first_slip) : nlohmann::ordered_json();
+  j["rigid_yield_acc_mps2"] = s.rigid_yield_acc;
   nlohmann::ordered_json peaks = nlohmann::ordered_json::object();
   for (const auto& [name, value] : s.peak_abs_acc) peaks[name] = value;
-  j["peak_abs_acc"] = peaks;
-  j["peak_rod_stress"] = s.peak_rod_stress;
+  j["peak_abs_acc_mps2"] = peaks;
+  j["peak_rod_stress_pa"] = s.peak_rod_stress;
   nlohmann::ordered_json energy = nlohmann::ordered_json::object();
   for (const auto& [name, value] : s.energy_final) energy[name] = value;
-  j["energy_totals"] = energy;
-  j["max_abs_energy_residual"] = s.max_abs_residual;
+  j["energy_totals_j"] = energy;
+  j["max_abs_energy_residual_j"] = s.max_abs_residual;
   j["relative_energy_residual"] = s.relative_residual;
   j["natural_frequencies_hz"] = s.natural_frequencies_hz;
+  // The old names after the new ones, for scripts written against them (one release).
+  for (const RenamedKey& key : RenamedSummaryKeys()) {
+    if (j.contains(key.name)) j[key.old_name] = j[key.name];
+  }
   return j;
 }
 

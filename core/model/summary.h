@@ -17,7 +17,7 @@ struct Summary {
   double sliding_peak_to_peak = 0.0;   // m
   int slip_episodes = 0;
   std::optional<double> first_slip_time;   // s
-  std::optional<double> yield_table_acc;   // m/s^2, table acceleration at the first slip
+  std::optional<double> table_acc_at_first_slip;  // m/s^2, the table acceleration at the first slip
   double rigid_yield_acc = 0.0;        // m/s^2, g (mu_s cos - sin)
   std::vector<std::pair<std::string, double>> peak_abs_acc;  // per acceleration channel, m/s^2
   double peak_rod_stress = 0.0;        // Pa, max |rod_stress|
@@ -28,6 +28,17 @@ struct Summary {
 };
 
 Summary Summarize(const Result& result);
+// The run JSON's summary keys (docs/outputs.md), each renamed key's old name beside it.
 nlohmann::ordered_json SummaryToJson(const Summary& summary);
+
+// A summary key renamed so that one quantity has one name across outputs, its unit in the name.
+// SummaryToJson writes the old name too, with the same value, and ReadSummary reads either, until
+// slidelab kRenamedKeysDroppedIn (docs/outputs.md: Renamed).
+struct RenamedKey {
+  const char* name;
+  const char* old_name;
+};
+inline constexpr const char* kRenamedKeysDroppedIn = "0.2.0";
+const std::vector<RenamedKey>& RenamedSummaryKeys();
 
 }  // namespace slidelab

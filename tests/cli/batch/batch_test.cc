@@ -206,6 +206,8 @@ TEST_F(Batch, PolarityBothGivesMirrorSlidingOnAHorizontalPlane) {
   // Two-way sliding on a horizontal plane is odd in the record: mirror to print precision (9 digits).
   EXPECT_NEAR(a, -b, 1e-8 * std::abs(a));
   EXPECT_EQ(rows[0]["max_sliding_m"], rows[1]["max_sliding_m"]);
+  // max_sliding_m is the old name of max_abs_sliding_m (docs/outputs.md: Renamed), written beside it.
+  for (const auto& row : rows) EXPECT_EQ(row["max_abs_sliding_m"], row["max_sliding_m"]);
 }
 
 // The manifest's format column takes time-series: the same samples as two columns (time, value)
@@ -252,6 +254,54 @@ TEST_F(Batch, ResumesByIdNothingRecomputed) {
   EXPECT_EQ(repaired.exit_code, 0);
   EXPECT_NE(repaired.output.find("batch: 1 cases run"), std::string::npos) << repaired.output;
   EXPECT_EQ(ReadResults(dir_ / "out" / "results.csv").size(), 2u);
+}
+
+// A results.csv begun before max_abs_sliding_m was added (its header without it) is resumed in its own
+// columns: the case run now gets the row that release would have written, by the values of a fresh run.
+TEST_F(Batch, ResumesAResultsFileBegunBeforeTheRename) {
+  const std::string path = Write("manifest.csv", "id,record,dt,ky_g\na," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1\nb," +
+                                                      Record("Northridge1994_RRS-228") + ",0.01,0.1\n");
+  const std::string fresh = (dir_ / "fresh").string();
+  ASSERT_EQ(RunSlidelab("batch " + path + " --out " + fresh + " --no-progress").exit_code, 0);
+  std::map<std::string, Row> by_id;
+  for (const auto& row : ReadResults(dir_ / "fresh" / "results.csv")) by_id[row["id"]] = row;
+  ASSERT_EQ(by_id.size(), 2u);
+  // The old file: its header and case a's row, without the new column (the sixth, after permanent_sliding_m).
+  const auto drop_sixth = [](const std::string& line) {
+    std::vector<std::string> cells = SplitCsvLine(line);
+    cells.erase(cells.begin() + 6);
+    std::string joined;
+    for (const auto& cell : cells) joined += (joined.empty() ? "" : ",") + cell;
+    return joined;
+  };
+  std::ifstream fresh_file(dir_ / "fresh" / "results.csv");
+  std::string header, line, row_a;
+  std::getline(fresh_file, header);
+  while (std::getline(fresh_file, line)) if (line.rfind("a,", 0) == 0) row_a = line;
+  ASSERT_FALSE(row_a.empty());
+  ASSERT_EQ(SplitCsvLine(header)[6], "max_abs_sliding_m");
+  fs::create_directories(dir_ / "old");
+  std::ofstream(dir_ / "old" / "results.csv") << drop_sixth(header) << "\n" << drop_sixth(row_a) << "\n";
+  const auto resumed = RunSlidelab("batch " + path + " --out " + (dir_ / "old").string() + " --no-progress");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("batch: 1 cases run"), std::string::npos) << resumed.output;
+  std::ifstream old_file(dir_ / "old" / "results.csv");
+  std::getline(old_file, line);
+  EXPECT_EQ(line, drop_sixth(header));
+  const std::size_t columns = SplitCsvLine(line).size();
+  int rows = 0;
+  while (std::getline(old_file, line)) {
+    ++rows;
+    EXPECT_EQ(SplitCsvLine(line).size(), columns) << line;
+  }
+  EXPECT_EQ(rows, 2);
+  const auto old_rows = ReadResults(dir_ / "old" / "results.csv");
+  for (const auto& row : old_rows) {
+    if (row["id"] != "b") continue;
+    EXPECT_EQ(row["max_sliding_m"], by_id["b"]["max_abs_sliding_m"]);
+    EXPECT_EQ(row["permanent_sliding_m"], by_id["b"]["permanent_sliding_m"]);
+    EXPECT_EQ(row["pga_g"], by_id["b"]["pga_g"]);
+  }
 }
 
 TEST_F(Batch, ABadRowIsReportedWithItsLineAndTheOthersStillRun) {

@@ -64,11 +64,21 @@ TEST_F(Cli, RunWritesCsvAndJsonPerEngineWithTheDocumentedColumns) {
               "energy_input,energy_transmitted,energy_kinetic,energy_strain,energy_damping,energy_friction,"
               "energy_gravity,energy_residual");
     const auto j = nlohmann::json::parse(std::ifstream(json));
-    for (const char* key : {"version", "engine", "scenario", "units", "settings", "events", "permanent_sliding",
-                            "ended_sticking", "max_abs_sliding", "sliding_peak_to_peak", "slip_episodes", "first_slip_time",
-                            "yield_table_acc", "rigid_yield_acc", "peak_abs_acc", "peak_rod_stress", "energy_totals",
-                            "max_abs_energy_residual", "natural_frequencies_hz", "wall_time_s"}) {
+    for (const char* key : {"version", "engine", "scenario", "units", "settings", "events", "permanent_sliding_m",
+                            "ended_sticking", "max_abs_sliding_m", "sliding_peak_to_peak_m", "slip_episodes",
+                            "first_slip_time_s", "table_acc_at_first_slip_mps2", "rigid_yield_acc_mps2",
+                            "peak_abs_acc_mps2", "peak_rod_stress_pa", "energy_totals_j", "max_abs_energy_residual_j",
+                            "relative_energy_residual", "natural_frequencies_hz", "wall_time_s"}) {
       EXPECT_TRUE(j.contains(key)) << key;
+    }
+    // The old names (docs/outputs.md: Renamed), with the same values, until 0.2.0.
+    for (const auto& [name, old_name] : std::vector<std::pair<const char*, const char*>>{
+             {"permanent_sliding_m", "permanent_sliding"}, {"max_abs_sliding_m", "max_abs_sliding"},
+             {"sliding_peak_to_peak_m", "sliding_peak_to_peak"}, {"first_slip_time_s", "first_slip_time"},
+             {"table_acc_at_first_slip_mps2", "yield_table_acc"}, {"rigid_yield_acc_mps2", "rigid_yield_acc"},
+             {"peak_abs_acc_mps2", "peak_abs_acc"}, {"peak_rod_stress_pa", "peak_rod_stress"},
+             {"energy_totals_j", "energy_totals"}, {"max_abs_energy_residual_j", "max_abs_energy_residual"}}) {
+      EXPECT_EQ(j[old_name], j[name]) << old_name;
     }
     EXPECT_EQ(j["engine"], engine);
     EXPECT_EQ(j["units"]["sliding_disp"], "m");
@@ -84,7 +94,7 @@ TEST_F(Cli, PlotIsWrittenIntoAFolderWhoseNameHasAQuoteAndASpace) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_FAIL() << "this test needs gnuplot (gnuplot-nox)";
   const fs::path out = dir_ / "it's a folder";
   // Double quotes for the test's own shell: the folder's name reaches slidelab as one argument.
-  const auto run = RunSlidelab("run " + Study("free") + " --set excitation.duration=2 --engines newmark --plot --out \"" +
+  const auto run = RunSlidelab("run " + Study("free") + " --set excitation.duration=2 --engines newmark --plots --out \"" +
                                out.string() + "\"");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const fs::path png = out / "botero_romo_free.newmark.png";
@@ -116,7 +126,7 @@ TEST_F(Cli, ASavedResultsScenarioLoadsBackAndRerunsTheSame) {
   const auto rerun = RunSlidelab("run " + again + " --engines coupled --out " + (dir_ / "again").string());
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   const auto k = nlohmann::json::parse(std::ifstream(dir_ / "again" / "botero_romo_free.coupled.json"));
-  EXPECT_EQ(j["permanent_sliding"], k["permanent_sliding"]);
+  EXPECT_EQ(j["permanent_sliding_m"], k["permanent_sliding_m"]);
   EXPECT_EQ(j["events"], k["events"]);
 }
 

@@ -111,7 +111,7 @@ TEST_F(InputChecks, ATimeSeriesRecordRunsAsTheColumnRecordWithItsDt) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   auto sliding = [&](const std::string& which) {
     std::ifstream in(Out() + "/" + which + "/block.newmark.json");
-    return nlohmann::json::parse(in)["permanent_sliding"].get<double>();
+    return nlohmann::json::parse(in)["permanent_sliding_m"].get<double>();
   };
   ASSERT_GT(std::abs(sliding("column")), 1e-3) << "a case that slides";
   // The time column's step is 1 / 100 of 1.00 to one rounding (1e-18 s): the same motion, so the

@@ -1,5 +1,6 @@
-// A result written by result_writer reads back as the same Result; malformed files are InputErrors
-// that name the file, line and column.
+// A result written by result_writer reads back as the same Result, and its summary as the same
+// Summary under the new or the old key names; malformed files are InputErrors that name the file,
+// line and column.
 #include "core/io/result_reader.h"
 
 #include <gmock/gmock.h>
@@ -8,6 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+
+#include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
 #include "core/io/result_writer.h"
@@ -137,6 +141,92 @@ TEST(ResultReader, ShortRowIsAnError) {
   std::ofstream(files.csv, std::ios::app) << "1,2,3\n";
   EXPECT_THAT([&] { ReadResult(files.json, ScenarioSections()); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("the row has 3 fields")));
+}
+
+// The summary keys renamed for one name per quantity (docs/outputs.md: Renamed) are written under
+// both names for one release, and read under either: a JSON written before the rename reads as the
+// summary of the same run, and so does one written after the old names are dropped.
+// Ordered: the file written back keeps its keys' order, as the writer wrote them.
+nlohmann::ordered_json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::ordered_json::parse(in);
+}
+
+void ExpectSameSummary(const Summary& read, const Summary& written) {
+  // The JSON holds doubles as nlohmann writes them: shortest round-trip text, so equal bit for bit.
+  EXPECT_EQ(read.permanent_sliding, written.permanent_sliding);
+  EXPECT_EQ(read.ended_sticking, written.ended_sticking);
+  EXPECT_EQ(read.max_abs_sliding, written.max_abs_sliding);
+  EXPECT_EQ(read.sliding_peak_to_peak, written.sliding_peak_to_peak);
+  EXPECT_EQ(read.slip_episodes, written.slip_episodes);
+  EXPECT_EQ(read.first_slip_time, written.first_slip_time);
+  EXPECT_EQ(read.table_acc_at_first_slip, written.table_acc_at_first_slip);
+  EXPECT_EQ(read.rigid_yield_acc, written.rigid_yield_acc);
+  EXPECT_EQ(read.peak_abs_acc, written.peak_abs_acc);
+  EXPECT_EQ(read.peak_rod_stress, written.peak_rod_stress);
+  EXPECT_EQ(read.energy_final, written.energy_final);
+  EXPECT_EQ(read.max_abs_residual, written.max_abs_residual);
+  EXPECT_EQ(read.relative_residual, written.relative_residual);
+  EXPECT_EQ(read.natural_frequencies_hz, written.natural_frequencies_hz);
+}
+
+TEST(ResultSummary, RenamedKeysAreWrittenUnderBothNames) {
+  const Result run = ShortRun();
+  const Summary summary = Summarize(run);
+  ASSERT_TRUE(summary.first_slip_time) << "the 3 s cut of the free study slides, so every key has a number";
+  const fs::path dir = TempDir("renamed_both");
+  const nlohmann::ordered_json j = ReadJson(WriteResult(run, summary, dir.string()).json);
+  ASSERT_EQ(RenamedSummaryKeys().size(), 10u);
+  for (const RenamedKey& key : RenamedSummaryKeys()) {
+    ASSERT_TRUE(j.contains(key.name)) << key.name;
+    ASSERT_TRUE(j.contains(key.old_name)) << key.old_name;
+    EXPECT_EQ(j[key.name], j[key.old_name]) << key.name;
+  }
+  EXPECT_EQ(j["permanent_sliding_m"].get<double>(), summary.permanent_sliding);
+  EXPECT_EQ(j["table_acc_at_first_slip_mps2"].get<double>(), *summary.table_acc_at_first_slip);
+  ExpectSameSummary(ReadSummary((dir / (run.scenario->name + ".coupled.json")).string()), summary);
+  fs::remove_all(dir);
+}
+
+TEST(ResultSummary, ReadsAJsonWithOnlyTheOldNamesOrOnlyTheNew) {
+  const Result run = ShortRun();
+  const Summary summary = Summarize(run);
+  const fs::path dir = TempDir("renamed_one");
+  const std::string path = WriteResult(run, summary, dir.string()).json;
+  const nlohmann::ordered_json both = ReadJson(path);
+  for (const bool keep_old : {true, false}) {
+    nlohmann::ordered_json one = both;
+    for (const RenamedKey& key : RenamedSummaryKeys()) one.erase(keep_old ? key.name : key.old_name);
+    WriteText(path, one.dump(2));
+    ExpectSameSummary(ReadSummary(path), summary);
+    // The run itself (what render draws) reads as before.
+    EXPECT_EQ(ReadResult(path, ScenarioSections()).rows(), run.rows());
+  }
+  // Under neither name: the message names both.
+  nlohmann::ordered_json neither = both;
+  neither.erase("permanent_sliding_m");
+  neither.erase("permanent_sliding");
+  WriteText(path, neither.dump(2));
+  try {
+    ReadSummary(path);
+    FAIL() << "a result without its permanent sliding must not read";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("'permanent_sliding_m' (or its old name 'permanent_sliding')"));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr(path));
+  }
+  fs::remove_all(dir);
+}
+
+// docs/outputs.md's Renamed table lists every renamed key with the release that drops it.
+TEST(ResultSummary, EveryRenameIsDocumented) {
+  std::ifstream in(SLIDELAB_SOURCE_DIR "/docs/outputs.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_THAT(doc, ::testing::HasSubstr("## Renamed"));
+  const std::string renamed = doc.substr(doc.find("## Renamed"));
+  for (const RenamedKey& key : RenamedSummaryKeys()) {
+    EXPECT_THAT(renamed, ::testing::HasSubstr(std::string("| `") + key.old_name + "` | `" + key.name + "` | " +
+                                              kRenamedKeysDroppedIn + " |"));
+  }
 }
 
 }  // namespace
