@@ -31,7 +31,8 @@ void AddPlotsFlags(CLI::App* command, bool* plots, const std::string& what) {
 
 void AddProgressFlag(CLI::App* command, bool* progress) {
   command->add_flag("!--no-progress", *progress,
-                    "no progress lines (they are drawn only when stderr is a terminal, one a run or job)");
+                    "no progress lines (drawn on stderr only when it is a terminal: a line per engine run, a bar "
+                    "of cases or frames)");
 }
 
 }  // namespace slidelab::cli
