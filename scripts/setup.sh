@@ -14,7 +14,7 @@ PACKAGES=(
   libfmt-dev                                # formatting of CSV and tables
   libgtest-dev libgmock-dev                 # the test suite
   libbenchmark-dev                          # bench/
-  gnuplot-nox fonts-dejavu-core             # run --plot and compare plots (pngcairo needs a font)
+  gnuplot-nox fonts-dejavu-core             # run --plots and compare plots (pngcairo needs a font)
   libbullet-dev                             # the bullet engine (double-precision libraries)
   libode-dev                                # the ode engine
   libmujoco-dev                             # the mujoco engine (MuJoCo 2.2; 5 packages, 2.7 MB installed)

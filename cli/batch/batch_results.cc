@@ -35,19 +35,27 @@ const char* LegacyResultsHeader() {
 }
 
 const char* ResultsHeader() {
-  return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,"
-         "ky_kmax,wall_time_s,status,message,scheme,path";
+  return "id,record,engine,polarity,ky_g,permanent_sliding_m,max_abs_sliding_m,max_sliding_m,pga_g,pgv_m_s,arias_m_s,"
+         "d5_95_s,ky_kmax,wall_time_s,status,message,scheme,path";
 }
 
 namespace {
 
-// A results file of the release before `scheme` and `path`: the same rows with two empty cells.
+// A results file of the release before max_abs_sliding_m, `scheme` and `path`: each row gets its
+// max_sliding_m again as max_abs_sliding_m (the same quantity) and two empty cells at its end.
 std::string UpgradedFromLegacy(const std::string& text) {
   std::istringstream in(text);
   std::string line, out;
   std::getline(in, line);
   out = std::string(ResultsHeader()) + "\n";
-  while (std::getline(in, line)) out += line + ",,\n";
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells = SplitCsvLine(line);
+    if (cells.size() > 6) cells.insert(cells.begin() + 6, cells[6]);
+    cells.resize(cells.size() + 2);
+    std::string upgraded;
+    for (std::size_t i = 0; i < cells.size(); ++i) upgraded += (i ? "," : "") + CsvCell(cells[i]);
+    out += upgraded + "\n";
+  }
   return out;
 }
 
@@ -156,9 +164,10 @@ void ResultsFile::Append(const ResultRow& row) {
   std::string line = CsvCell(row.id) + "," + CsvCell(row.record) + "," + row.engine + "," + row.polarity + "," +
                      Number(row.ky_g) + ",";
   if (row.status == "ok") {
-    line += Number(row.permanent_sliding) + "," + Number(row.max_sliding) + ",";
+    // max_abs_sliding_m, then the same under its old name max_sliding_m (until slidelab 0.2.0).
+    line += Number(row.permanent_sliding) + "," + Number(row.max_sliding) + "," + Number(row.max_sliding) + ",";
   } else {
-    line += ",,";
+    line += ",,,";
   }
   line += Number(row.pga_g) + "," + Number(row.pgv) + "," + Number(row.arias) + "," + Number(row.d5_95) + "," +
           (row.ky_kmax >= 0.0 ? Number(row.ky_kmax) : std::string()) + "," + Number(row.wall_time_s) + "," +

@@ -27,9 +27,10 @@ struct ResultRow {
   std::string path;                  // what ran it: kernel | engine
 };
 
-// The header line of results.csv (without its newline). Columns are only ever appended; a file
-// with the header before `scheme` and `path` (LegacyResultsHeader) is upgraded on resume, its
-// rows' new cells left empty.
+// The header line of results.csv (without its newline). A file begun by the release before
+// `max_abs_sliding_m`, `scheme` and `path` (LegacyResultsHeader) is upgraded on resume: its rows'
+// max_abs_sliding_m is their max_sliding_m (the same quantity under its old name), scheme and path
+// are left empty.
 const char* ResultsHeader();
 const char* LegacyResultsHeader();
 

@@ -17,10 +17,11 @@ namespace slidelab::cli {
 // Runs `engine_name` on the scenario and writes its run files into out_dir. An engine that is not
 // compiled in or cannot run the scenario (UnsupportedError) is skipped with its reason; a run that
 // fails (RunError) is reported as failed. Never replaced by another engine.
-// Its summary's peaks are over `window` (nullopt: the whole run).
+// Its summary's peaks are over `window` (nullopt: the whole run). `progress`: the engine's progress
+// line on a terminal (cli/common/engine_progress.h).
 EngineOutcome RunCompareEngine(const EngineRegistry& registry, std::shared_ptr<const Scenario> scenario,
                                const std::string& engine_name, const std::string& out_dir,
-                               const std::optional<MetricsWindow>& window = std::nullopt);
+                               const std::optional<MetricsWindow>& window = std::nullopt, bool progress = false);
 
 // Checks what compare reads from the scenario and the command line before anything runs: a known
 // reference engine, a zoom window that ends after it starts, and a low-pass cut-off below the
@@ -36,6 +37,6 @@ void CheckCompareInput(const EngineRegistry& registry, const Scenario& scenario,
 // `window` (--window) replaces the scenario's compare.window.
 CompareRun CompareScenario(const EngineRegistry& registry, const Scenario& scenario, const std::string& reference,
                            const std::vector<std::string>& listed, const std::string& out_dir,
-                           const std::optional<MetricsWindow>& window = std::nullopt);
+                           const std::optional<MetricsWindow>& window = std::nullopt, bool progress = false);
 
 }  // namespace slidelab::cli

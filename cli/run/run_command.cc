@@ -1,8 +1,10 @@
-// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plot] [--window T0,T1]
+// slidelab run SCENARIO... [--engines a,b] [--out DIR] [--name NAME] [--set k=v] [--unset k] [--plots] [--window T0,T1]
+//   [--no-progress]
 #include <filesystem>
 #include <iostream>
 
 #include "cli/common/commands.h"
+#include "cli/common/engine_progress.h"
 #include "cli/common/engine_settings_check.h"
 #include "cli/common/output_name.h"
 #include "cli/common/record_readout.h"
@@ -22,7 +24,8 @@ struct RunOptions {
   std::vector<std::string> scenarios;
   std::string engines = "coupled,decoupled,newmark";
   std::string out = "out";
-  bool plot = false;
+  bool plots = false;
+  bool progress = true;  // a line per engine on a terminal
   std::string name;  // --name: the outputs' name instead of the scenario's
   std::string window;  // --window T0,T1: the summary's peaks over this span
   ScenarioOptions scenario;
@@ -50,7 +53,7 @@ int Run(const RunOptions& options) {
       const std::string json = ResultJsonPath(options.out, scenario.name, engine_name);
       CheckOutputTarget(json);
       CheckOutputTarget(json.substr(0, json.size() - 5) + ".csv");
-      if (options.plot) CheckOutputTarget(json.substr(0, json.size() - 5) + ".png");
+      if (options.plots) CheckOutputTarget(json.substr(0, json.size() - 5) + ".png");
     }
   }
   CheckEngineSettings(checked, engines);
@@ -70,13 +73,13 @@ int Run(const RunOptions& options) {
     for (const auto& engine_name : engines) {
       try {
         const Engine& engine = registry.Get(engine_name);
-        const Result result = engine.Run(shared_scenario);
+        const Result result = RunWithProgress(engine, shared_scenario, options.progress);
         const Summary summary = Summarize(result, window);
         WarnIfReplacingOtherScenario(ResultJsonPath(options.out, scenario.name, engine_name), scenario);
         const WrittenFiles files = WriteResult(result, summary, options.out);
         std::cerr << "wrote " << files.csv << " and " << files.json << " (" << result.rows() << " rows, "
                   << result.wall_time_s << " s)\n";
-        if (options.plot) {
+        if (options.plots) {
           const std::string png = (std::filesystem::path(options.out) / (scenario.name + "." + engine_name + ".png")).string();
           PlotResult(result, png);
           std::cerr << "wrote " << png << "\n";
@@ -109,7 +112,8 @@ void AddRunCommand(CLI::App& app, Action* action) {
   command->add_option("--engines", options->engines, "comma-separated engines (slidelab engines lists them)")
       ->capture_default_str();
   command->add_option("--out", options->out, "output folder")->capture_default_str();
-  command->add_flag("--plot", options->plot, "also write DIR/<name>.<engine>.png (sliding and accelerations; needs gnuplot)");
+  AddPlotsFlags(command, &options->plots, "also write DIR/<name>.<engine>.png (sliding and accelerations)");
+  AddProgressFlag(command, &options->progress);
   command->add_option("--window", options->window,
                       "T0,T1 (s): the summary's peaks, peak |sliding| and sliding peak-to-peak over this span only "
                       "(e.g. the steady part of a sine); default the whole run");

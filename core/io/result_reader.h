@@ -7,6 +7,7 @@
 
 #include "core/model/result.h"
 #include "core/model/scenario_sections.h"
+#include "core/model/summary.h"
 
 namespace slidelab {
 
@@ -16,5 +17,10 @@ namespace slidelab {
 // does not increase, a CSV whose bytes do not match the JSON's csv_hash (a pair torn by a stop
 // between its two renames; a JSON without csv_hash, from before it was written, is read unchecked).
 Result ReadResult(const std::string& json_path, const ScenarioSections& sections);
+
+// The summary keys of a result JSON (SummaryToJson), each read under its name or, in a JSON written
+// before a rename, its old name (RenamedSummaryKeys), so old results keep reading. Throws InputError
+// naming the file and the key for one missing under both names or not of its type.
+Summary ReadSummary(const std::string& json_path);
 
 }  // namespace slidelab

@@ -463,6 +463,7 @@ SolverStats Solver::Run() {
       }
     }
     AppendRow();
+    if (settings_.progress) settings_.progress->At(state_.t);
   }
   rows_.Flush();
   result_->peaks_method = use_integrator_ ? kPeaksExactSampledSlip : kPeaksExact;

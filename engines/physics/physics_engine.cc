@@ -25,7 +25,7 @@ std::optional<SettingProblem> PhysicsEngine::CheckSettings(const Scenario& scena
   return std::nullopt;
 }
 
-Result PhysicsEngine::DoRun(const Scenario& scenario) const {
+Result PhysicsEngine::DoRun(const Scenario& scenario, RunProgress& progress) const {
   const std::unique_ptr<PhysicsWorldFactory> factory = MakeWorldFactory(scenario);
   const std::string step_key = "engines." + name() + ".step";
   const PhysicsPlan plan = BuildPhysicsPlan(scenario, factory->step(), step_key);
@@ -39,7 +39,7 @@ Result PhysicsEngine::DoRun(const Scenario& scenario) const {
   {
     // The world is gone before AddAfterRun: an engine may report at tear-down.
     const std::unique_ptr<PhysicsWorld> world = factory->MakeWorld(plan, table.displacement(0.0), table_vel_start);
-    stats = RunPhysics(plan, table, world.get(), &result);
+    stats = RunPhysics(plan, table, world.get(), &result, &progress);
   }
   nlohmann::ordered_json info = factory->Describe(plan);
   info["channels"] = PhysicsChannelNotes(plan);
