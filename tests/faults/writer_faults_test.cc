@@ -218,8 +218,10 @@ TEST_F(WriterFaults, ABatchWhoseWritesFailNeverKeepsATornOrGluedRow) {
   fs::create_directories(out);
   const long calls = CountCalls(args, dir_);
   ASSERT_GE(calls, 5);  // the header and four rows, one write each
-  const std::size_t columns = SplitCsvLine("id,record,engine,polarity,ky_g,permanent_sliding_m,max_sliding_m,pga_g,"
-                                           "pgv_m_s,arias_m_s,d5_95_s,ky_kmax,wall_time_s,status,message").size();
+  // results.csv's columns (docs/batch.md), spelled out: the test does not link the CLI.
+  const std::size_t columns = SplitCsvLine("id,record,engine,polarity,ky_g,permanent_sliding_m,max_abs_sliding_m,"
+                                           "max_sliding_m,pga_g,pgv_m_s,arias_m_s,d5_95_s,ky_kmax,wall_time_s,status,"
+                                           "message,scheme,path").size();
   for (const std::string mode : {"fail", "full", "crash"}) {
     for (long n = 1; n <= calls; ++n) {
       const std::string context = mode + std::string(" at call ") + std::to_string(n);

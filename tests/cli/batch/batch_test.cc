@@ -313,6 +313,7 @@ TEST_F(Batch, AResultsFileWithoutSchemeAndPathIsUpgradedOnResume) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0]["id"], "old");
   EXPECT_EQ(rows[0]["permanent_sliding_m"], "0.125");  // kept as it was, not recomputed
+  EXPECT_EQ(rows[0]["max_abs_sliding_m"], "0.125");    // its max_sliding_m, under the new name
   EXPECT_EQ(rows[0]["scheme"], "");
   EXPECT_EQ(rows[1]["id"], "new");
   EXPECT_EQ(rows[1]["path"], "kernel");
@@ -405,8 +406,9 @@ TEST_F(Batch, ResumesByIdNothingRecomputed) {
   EXPECT_EQ(ReadResults(dir_ / "out" / "results.csv").size(), 2u);
 }
 
-// A results.csv begun before max_abs_sliding_m was added (its header without it) is resumed in its own
-// columns: the case run now gets the row that release would have written, by the values of a fresh run.
+// A results.csv begun by the release before max_abs_sliding_m, scheme and path (its header without
+// them) is upgraded on resume: its row keeps its values, max_abs_sliding_m copied from its old name,
+// and the case run now gets the row of a fresh run.
 TEST_F(Batch, ResumesAResultsFileBegunBeforeTheRename) {
   const std::string path = Write("manifest.csv", "id,record,dt,ky_g\na," + Record("CapeMendocino1992_PET-000") + ",0.02,0.1\nb," +
                                                       Record("Northridge1994_RRS-228") + ",0.01,0.1\n");
@@ -415,10 +417,12 @@ TEST_F(Batch, ResumesAResultsFileBegunBeforeTheRename) {
   std::map<std::string, Row> by_id;
   for (const auto& row : ReadResults(dir_ / "fresh" / "results.csv")) by_id[row["id"]] = row;
   ASSERT_EQ(by_id.size(), 2u);
-  // The old file: its header and case a's row, without the new column (the sixth, after permanent_sliding_m).
-  const auto drop_sixth = [](const std::string& line) {
+  // The old file: its header and case a's row, without the new columns (the sixth, after
+  // permanent_sliding_m, and the last two).
+  const auto as_old = [](const std::string& line) {
     std::vector<std::string> cells = SplitCsvLine(line);
     cells.erase(cells.begin() + 6);
+    cells.resize(cells.size() - 2);
     std::string joined;
     for (const auto& cell : cells) joined += (joined.empty() ? "" : ",") + cell;
     return joined;
@@ -430,26 +434,26 @@ TEST_F(Batch, ResumesAResultsFileBegunBeforeTheRename) {
   ASSERT_FALSE(row_a.empty());
   ASSERT_EQ(SplitCsvLine(header)[6], "max_abs_sliding_m");
   fs::create_directories(dir_ / "old");
-  std::ofstream(dir_ / "old" / "results.csv") << drop_sixth(header) << "\n" << drop_sixth(row_a) << "\n";
+  std::ofstream(dir_ / "old" / "results.csv") << as_old(header) << "\n" << as_old(row_a) << "\n";
   const auto resumed = RunSlidelab("batch " + path + " --out " + (dir_ / "old").string() + " --no-progress");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("batch: 1 cases run"), std::string::npos) << resumed.output;
   std::ifstream old_file(dir_ / "old" / "results.csv");
   std::getline(old_file, line);
-  EXPECT_EQ(line, drop_sixth(header));
-  const std::size_t columns = SplitCsvLine(line).size();
+  EXPECT_EQ(line, header);
   int rows = 0;
   while (std::getline(old_file, line)) {
     ++rows;
-    EXPECT_EQ(SplitCsvLine(line).size(), columns) << line;
+    EXPECT_EQ(SplitCsvLine(line).size(), SplitCsvLine(header).size()) << line;
   }
   EXPECT_EQ(rows, 2);
-  const auto old_rows = ReadResults(dir_ / "old" / "results.csv");
-  for (const auto& row : old_rows) {
-    if (row["id"] != "b") continue;
-    EXPECT_EQ(row["max_sliding_m"], by_id["b"]["max_abs_sliding_m"]);
-    EXPECT_EQ(row["permanent_sliding_m"], by_id["b"]["permanent_sliding_m"]);
-    EXPECT_EQ(row["pga_g"], by_id["b"]["pga_g"]);
+  for (const auto& row : ReadResults(dir_ / "old" / "results.csv")) {
+    const Row& expected = by_id[row["id"]];
+    EXPECT_EQ(row["max_abs_sliding_m"], expected["max_abs_sliding_m"]) << row["id"];
+    EXPECT_EQ(row["max_sliding_m"], expected["max_abs_sliding_m"]) << row["id"];
+    EXPECT_EQ(row["permanent_sliding_m"], expected["permanent_sliding_m"]) << row["id"];
+    EXPECT_EQ(row["pga_g"], expected["pga_g"]) << row["id"];
+    EXPECT_EQ(row["scheme"], row["id"] == "a" ? "" : "exact") << row["id"];
   }
 }
 
