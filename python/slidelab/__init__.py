@@ -298,7 +298,7 @@ def batch(cases: Iterable[Mapping[str, Any]], scenario: Scenario | str | os.Path
     columns = _slidelab.RESULTS_HEADER.split(",")
     frame = pd.DataFrame([list(row) for row in rows], columns=columns)
     frame["record"] = [shown.get(cell, cell) for cell in frame["record"]]
-    for column in ("permanent_sliding_m", "max_sliding_m", "ky_kmax"):
+    for column in ("permanent_sliding_m", "max_abs_sliding_m", "max_sliding_m", "ky_kmax"):
         frame[column] = frame[column].astype(float)  # None (left empty in results.csv) as NaN
     return frame
 

@@ -22,17 +22,19 @@ namespace slidelab::python {
 
 namespace {
 
-// A row of results.csv's columns (docs/batch.md); sliding and ky_kmax are None where the file leaves them empty.
+// A row of results.csv's columns (docs/batch.md); sliding and ky_kmax are None where the file leaves them
+// empty. max_abs_sliding_m and its old name max_sliding_m hold the same value.
 using Row = std::tuple<std::string, std::string, std::string, std::string, double, std::optional<double>,
-                       std::optional<double>, double, double, double, double, std::optional<double>, double, std::string,
-                       std::string>;
+                       std::optional<double>, std::optional<double>, double, double, double, double,
+                       std::optional<double>, double, std::string, std::string, std::string, std::string>;
 
 Row ToRow(const cli::ResultRow& row) {
   const bool ok = row.status == "ok";
+  const std::optional<double> max_sliding = ok ? std::optional<double>(row.max_sliding) : std::nullopt;
   return Row{row.id, row.record, row.engine, row.polarity, row.ky_g,
-             ok ? std::optional<double>(row.permanent_sliding) : std::nullopt,
-             ok ? std::optional<double>(row.max_sliding) : std::nullopt, row.pga_g, row.pgv, row.arias, row.d5_95,
-             row.ky_kmax >= 0.0 ? std::optional<double>(row.ky_kmax) : std::nullopt, row.wall_time_s, row.status, row.message};
+             ok ? std::optional<double>(row.permanent_sliding) : std::nullopt, max_sliding, max_sliding, row.pga_g,
+             row.pgv, row.arias, row.d5_95, row.ky_kmax >= 0.0 ? std::optional<double>(row.ky_kmax) : std::nullopt,
+             row.wall_time_s, row.status, row.message, row.scheme, row.path};
 }
 
 struct BatchOutput {

@@ -21,6 +21,8 @@ def readme_table():
     block = block[:block.index("```")]
     rows = {}
     for line in block.strip().splitlines():
+        if line.startswith("* "):
+            continue  # a note under the table (a peaks method's qualifier), not a row
         cells = re.split(r"\s{2,}", line.strip())
         rows[cells[0]] = cells[1:]
     return rows

@@ -203,7 +203,7 @@ TEST_F(WriterFaults, AKillAtAnyCallLeavesAPairThatIsWholeOrRefusedAndTheNextRunC
   EXPECT_EQ(refused, static_cast<int>(kEngines.size()));
 }
 
-// results.csv after a faulted batch: every line but perhaps a torn last one is a whole row (15 cells);
+// results.csv after a faulted batch: every line but perhaps a torn last one is a whole row (18 cells);
 // after a resume with nothing failing, every case is there exactly once.
 TEST_F(WriterFaults, ABatchWhoseWritesFailNeverKeepsATornOrGluedRow) {
   const std::string record = SLIDELAB_SOURCE_DIR "/data/records/CapeMendocino1992_PET-000";

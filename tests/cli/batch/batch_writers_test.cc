@@ -85,7 +85,7 @@ TEST(BatchWriters, AGluedRowInResultsIsNamedByItsLineNotResumedPast) {
   const auto resume = RunSlidelab(args, (dir / "resume.log").string());
   EXPECT_EQ(resume.exit_code, 2) << resume.output;
   EXPECT_NE(resume.output.find((out / "results.csv").string() + ":2: the row has "), std::string::npos) << resume.output;
-  EXPECT_NE(resume.output.find("cells, a results row has 15"), std::string::npos) << resume.output;
+  EXPECT_NE(resume.output.find("cells, a results row has 18"), std::string::npos) << resume.output;
   EXPECT_EQ(ReadText((out / "results.csv").string()), text);  // left for the user to mend
 }
 
