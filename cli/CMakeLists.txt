@@ -3,7 +3,7 @@
 # library below it.
 set(sources
   common/gnuplot.cc common/overlay_plot.cc common/result_plot.cc
-  common/engine_progress.cc common/engine_settings_check.cc common/output_name.cc common/record_readout.cc
+  common/all_commands.cc common/engine_progress.cc common/engine_settings_check.cc common/output_name.cc common/record_readout.cc
   common/scenario_options.cc common/summary_table.cc common/verb_flags.cc
   run/run_command.cc
   inspect/check_command.cc inspect/engines_command.cc inspect/modes_command.cc inspect/modes_report.cc

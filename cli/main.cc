@@ -15,15 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("slidelab ") + SlidelabVersion());
   app.require_subcommand(1);
   cli::Action action;
-  cli::AddRunCommand(app, &action);
-  cli::AddCheckCommand(app, &action);
-  cli::AddModesCommand(app, &action);
-  cli::AddEnginesCommand(app, &action);
-  cli::AddCompareCommand(app, &action);
-  cli::AddValidateCommand(app, &action);
-  cli::AddSynthLabCommand(app, &action);
-  cli::AddBatchCommand(app, &action);
-  cli::AddRenderCommand(app, &action);
+  cli::AddAllCommands(app, &action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -23,6 +23,9 @@ void AddValidateCommand(CLI::App& app, Action* action);
 void AddSynthLabCommand(CLI::App& app, Action* action);
 void AddBatchCommand(CLI::App& app, Action* action);
 void AddRenderCommand(CLI::App& app, Action* action);  // a stub when render is not compiled in
+// Every verb above, in the order `slidelab --help` lists them: the one list the program and the
+// Python module (python/src/verb_binding.cc) both register.
+void AddAllCommands(CLI::App& app, Action* action);
 
 // The options every scenario-reading verb shares.
 struct ScenarioOptions {

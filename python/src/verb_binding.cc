@@ -20,15 +20,7 @@ int Command(std::vector<std::string> args) {
   CLI::App app{"slidelab"};
   app.require_subcommand(1);
   cli::Action action;
-  cli::AddRunCommand(app, &action);
-  cli::AddCheckCommand(app, &action);
-  cli::AddModesCommand(app, &action);
-  cli::AddEnginesCommand(app, &action);
-  cli::AddCompareCommand(app, &action);
-  cli::AddValidateCommand(app, &action);
-  cli::AddSynthLabCommand(app, &action);
-  cli::AddBatchCommand(app, &action);
-  cli::AddRenderCommand(app, &action);
+  cli::AddAllCommands(app, &action);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses a reversed vector
   try {
     app.parse(reversed);
