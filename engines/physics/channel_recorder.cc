@@ -23,6 +23,9 @@ ChannelRecorder::ChannelRecorder(const PhysicsPlan& plan, const TableMotion& tab
   masses_.resize(static_cast<int>(plan.plates.size()));
   for (int i = 0; i < masses_.size(); ++i) masses_[i] = plan.plates[i].mass;
   row_.resize(layout_.count);
+  mean_vel_.resize(masses_.size());
+  viscous_.resize(masses_.size());
+  elastic_.resize(masses_.size());
   result_->Reserve(static_cast<std::size_t>(plan.steps / plan.output_stride + 2));
 }
 
@@ -51,16 +54,21 @@ void ChannelRecorder::RecordStep(long k, const WorldState& before, const WorldSt
   energy_friction_ += -force * (base_mean_vel - table_mean_vel) * h;
   double momentum_rate = plan_.base_mass * base_mean_vel;
   if (masses_.size() > 0) {
-    const Eigen::VectorXd mean_vel = 0.5 * (before.plate_vel + after.plate_vel);
-    energy_damping_ += (plan_.damping * before.plate_vel).dot(mean_vel) * h;
-    momentum_rate += masses_.sum() * base_mean_vel + masses_.dot(mean_vel);
+    mean_vel_ = 0.5 * (before.plate_vel + after.plate_vel);
+    viscous_.noalias() = plan_.damping * before.plate_vel;
+    energy_damping_ += viscous_.dot(mean_vel_) * h;
+    momentum_rate += masses_.sum() * base_mean_vel + masses_.dot(mean_vel_);
   }
   energy_gravity_ += plan_.gravity_along * momentum_rate * h;
   max_abs_input_ = std::max(max_abs_input_, std::abs(energy_input_));
 }
 
 double ChannelRecorder::EnergyResidual(const WorldState& after) const {
-  const double strain = masses_.size() > 0 ? 0.5 * after.plate_disp.dot(plan_.stiffness * after.plate_disp) : 0.0;
+  double strain = 0.0;
+  if (masses_.size() > 0) {
+    elastic_.noalias() = plan_.stiffness * after.plate_disp;
+    strain = 0.5 * after.plate_disp.dot(elastic_);
+  }
   return energy_input_ + energy_gravity_ - (KineticEnergy(plan_.base_mass, masses_, after) - initial_kinetic_) -
          (strain - initial_strain_) - energy_damping_ - energy_friction_;
 }
@@ -86,11 +94,11 @@ void ChannelRecorder::AppendRow(double t, const WorldState& before, const WorldS
   double shear = 0.0, moment = 0.0, strain = 0.0;
   const int n = static_cast<int>(masses_.size());
   if (n > 0) {
-    const Eigen::VectorXd elastic = plan_.stiffness * before.plate_disp;
-    const Eigen::VectorXd viscous = plan_.damping * before.plate_vel;
-    shear = elastic.sum() + viscous.sum();
-    moment = elastic.dot(plan_.heights);
-    strain = 0.5 * before.plate_disp.dot(elastic);
+    elastic_.noalias() = plan_.stiffness * before.plate_disp;
+    viscous_.noalias() = plan_.damping * before.plate_vel;
+    shear = elastic_.sum() + viscous_.sum();
+    moment = elastic_.dot(plan_.heights);
+    strain = 0.5 * before.plate_disp.dot(elastic_);
   }
   for (int i = 0; i < n; ++i) {
     r[layout_.plate_acc(i)] = base_acc + (after.plate_vel[i] - before.plate_vel[i]) / h;

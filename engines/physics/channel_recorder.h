@@ -43,6 +43,10 @@ class ChannelRecorder {
   double initial_kinetic_ = 0.0, initial_strain_ = 0.0;
   double max_abs_input_ = 0.0;
   std::vector<double> row_;
+  // Per-plate scratch, sized once: a step allocates nothing (the products are evaluated as before, into
+  // these instead of temporaries, so the figures are the same to the bit).
+  Eigen::VectorXd mean_vel_, viscous_;
+  mutable Eigen::VectorXd elastic_;
 };
 
 }  // namespace slidelab

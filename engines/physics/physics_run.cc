@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "core/base/error.h"
 #include "core/model/run_limits.h"
@@ -43,6 +44,9 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
   PhysicsValidity validity(plan, world->velocity_clamp(), table_now, state.base_pos);
   double table_vel_before = (table.displacement(h) - table_now) / h;
   bool sticking = true;
+  const int plates = static_cast<int>(plan.plates.size());
+  Eigen::VectorXd elastic(plates), viscous(plates);
+  command.plate_force.resize(plates);
   // One step past the last row, which needs the step after it for its accelerations and forces.
   for (long k = 0; k <= plan.steps; ++k) {
     const double t_next = static_cast<double>(k + 1) * h;
@@ -51,9 +55,12 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
     command.table_vel = (table_next - table_now) / h;
     command.friction_coefficient = plan.fixed_base ? 0.0 : friction.coefficient();
     if (!plan.plates.empty()) {
-      command.plate_force = -(plan.stiffness * state.plate_disp + plan.damping * state.plate_vel);
+      // Into vectors sized once (a step allocates nothing here); the same products as one expression's.
+      elastic.noalias() = plan.stiffness * state.plate_disp;
+      viscous.noalias() = plan.damping * state.plate_vel;
+      command.plate_force = -(elastic + viscous);
     }
-    const WorldState next = world->Step(command);
+    WorldState next = world->Step(command);
     CheckState(next, t_next);
     ++stats.steps;
     recorder.RecordStep(k, state, next, command, table_vel_before, sticking);
@@ -67,7 +74,7 @@ PhysicsRunStats RunPhysics(const PhysicsPlan& plan, const TableMotion& table, Ph
       }
       sticking = friction.sticking() && next.in_contact;
     }
-    state = next;
+    state = std::move(next);
     table_now = table_next;
     table_vel_before = command.table_vel;
     if (progress) progress->At(t_next);

@@ -8,6 +8,7 @@ slidelab_add_test(engine_progress_test api/engine_progress_test.cc)
 # themselves into passing); engine_availability_test checks the switches against the registry.
 slidelab_add_test(stick_slip_emulation_test physics/stick_slip_emulation_test.cc)
 slidelab_add_test(physics_run_test physics/physics_run_test.cc)
+slidelab_add_test(physics_run_allocation_test physics/physics_run_allocation_test.cc)
 slidelab_add_test(engine_availability_test api/engine_availability_test.cc)
 list(JOIN SLIDELAB_COMPILED_PHYSICS_ENGINES "," compiled_physics_engines)
 target_compile_definitions(engine_availability_test PRIVATE
