@@ -39,6 +39,9 @@ struct OdeWorld::Impl {
   dJointID weld = nullptr;
   dJointFeedback weld_feedback{};
   std::array<dJointFeedback, kMaxContacts> contact_feedback{};
+  // dCollide's points, kept between steps so a step does not clear 2 kB: each step sets every field the
+  // contact's mode reads, and the others stay zero.
+  std::array<dContact, kMaxContacts> contact{};
   int contact_count = 0;
   double table_z = 0.0;
   bool rotation_free = true;
@@ -138,7 +141,6 @@ void OdeWorld::Impl::Translate(double table_start, double table_vel_start) {
 void OdeWorld::Impl::Collide(double friction_coefficient) {
   contact_count = 0;
   if (plan.fixed_base) return;
-  std::array<dContact, kMaxContacts> contact{};
   int n = dCollide(base_geom, table_geom, kMaxContacts, &contact[0].geom, sizeof(dContact));
   if (rotation_free && n > 1) {
     // A base that cannot rock needs one contact: the face's points merged at their centroid. Four
