@@ -19,7 +19,7 @@ endif()
 # Each physics engine's bare loop beside its adapter (issue 18). A bare loop talks to its engine
 # directly, so it links the engine's library itself; an engine built without (SLIDELAB_WITH_<ENGINE>
 # OFF) has no bare loop.
-add_executable(physics_bare_bench physics_bare_bench.cc bare/bare_input.cc bench_main.cc)
+add_executable(physics_bare_bench physics_bare_bench.cc bare/bare_input.cc)
 target_link_libraries(physics_bare_bench PRIVATE benchmark::benchmark slidelab::engines slidelab::core)
 target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SLIDELAB_WITH_BULLET)
@@ -38,4 +38,10 @@ if(SLIDELAB_WITH_MUJOCO)
   target_sources(physics_bare_bench PRIVATE bare/mujoco_bare_loop.cc)
   target_link_libraries(physics_bare_bench PRIVATE slidelab_mujoco_library)
   target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_BARE_MUJOCO)
+endif()
+# One iteration of each, as a test: every bare loop runs the adapter's model (the program exits 1 when
+# a bare loop's last state is not the adapter's last row).
+if(SLIDELAB_BUILD_TESTS)
+  add_test(NAME physics_bare_loops_run_the_adapters_model
+           COMMAND physics_bare_bench --benchmark_min_time=1e-9 --benchmark_format=console)
 endif()

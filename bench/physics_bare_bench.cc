@@ -7,7 +7,8 @@
 //
 // The bare loop must run the adapter's model: its state at the last row's time is compared with the
 // adapter's last row, and a bare loop that differs by more than kSameModelTolerance is reported as an
-// error instead of a time.
+// error instead of a time, and the program exits 1 (the ctest physics_bare_loops_run_the_adapters_model
+// runs it once).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "bare/bare_loop.h"
+#include "core/base/memory_reuse.h"
 #include "core/io/scenario_loader.h"
 #include "engines/api/engine_registry.h"
 #include "engines/builtin_engines.h"
@@ -68,6 +70,9 @@ BareEnd AdapterEnd(const Result& result, const Scenario& scenario) {
   return end;
 }
 
+// Set when a bare loop did not run the adapter's model: the program then exits 1 (its ctest).
+bool g_model_differs = false;
+
 // The adapter's last row by engine, kept by BM_Adapter for BM_Bare's check.
 std::map<std::string, BareEnd>& AdapterEnds() {
   static std::map<std::string, BareEnd> ends;
@@ -101,6 +106,7 @@ void BM_Bare(benchmark::State& state, const BareEngine& bare) {
   state.counters["end_sliding_m"] = end.sliding;
   state.counters["differs_from_adapter_m"] = differs;
   if (!(differs <= kSameModelTolerance)) {
+    g_model_differs = true;
     state.SkipWithError(("the bare loop is not the adapter's model: its last state differs by " +
                          std::to_string(differs) + " m")
                             .c_str());
@@ -119,3 +125,13 @@ const bool kRegistered = [] {
 
 }  // namespace
 }  // namespace slidelab
+
+// bench_main.cc's, with the exit status of the same-model check.
+int main(int argc, char** argv) {
+  slidelab::KeepFreedMemoryForReuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return slidelab::g_model_differs ? 1 : 0;
+}
