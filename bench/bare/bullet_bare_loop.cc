@@ -106,7 +106,7 @@ BareEnd RunBullet(const BareInput& in, int iterations) {
   BareEnd end;
   for (long s = 0; s <= plan.steps; ++s) {
     if (s == plan.steps) {
-      end.sliding = (body.getJointPos(1)) - (in.table_pos[s] - in.table_pos[0]);
+      end.sliding = body.getJointPos(1) - (in.table_pos[s] - in.table_pos[0]);
       end.top_plate = n > 0 ? body.getJointPos(1 + n) : 0.0;
     }
     pose.setOrigin(btVector3(in.table_pos[s + 1], 0.0, table_z));
