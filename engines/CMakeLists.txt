@@ -3,7 +3,7 @@
 # Each is a layer (cmake/SlidelabLayer.cmake): a physics engine sees api, physics and core's model,
 # never another engine.
 slidelab_layer(NAME engine_api FOLDER engines/api
-  SOURCES engine.cc engine_registry.cc
+  SOURCES engine.cc engine_registry.cc plot_style.cc
   DEPENDS slidelab_model slidelab_compare)
 
 slidelab_layer(NAME native FOLDER engines/native

@@ -3,11 +3,15 @@
 #include <sstream>
 
 #include "core/base/error.h"
+#include "engines/api/plot_style.h"
 
 namespace slidelab {
 
 void EngineRegistry::Add(EngineEntry entry) {
   Slot slot;
+  const PlotStyle style = PlotStyleForIndex(static_cast<int>(slots_.size()));
+  if (entry.plot_colour.empty()) entry.plot_colour = style.colour;
+  if (entry.plot_dash.empty()) entry.plot_dash = style.dash;
   if (entry.make) slot.engine = entry.make();
   slot.entry = std::move(entry);
   slots_.push_back(std::move(slot));

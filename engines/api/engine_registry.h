@@ -28,8 +28,10 @@ struct EngineEntry {
   // compare's tolerances for the engine where the scenario gives none (docs/compare.md); empty: its
   // metrics are reported, not judged.
   std::vector<Tolerance> agreement_tolerances;
-  std::string plot_colour = "#8c564b";  // gnuplot colour of its curves in compare's plots
-  std::string plot_dash = "1";          // gnuplot dash type of its curves (1: solid)
+  // gnuplot colour and dash pattern of its curves in compare's plots. Left empty, the registry
+  // fills them in from the engine's index (engines/api/plot_style.h), so each engine has its own.
+  std::string plot_colour;
+  std::string plot_dash;
 };
 
 class EngineRegistry {

@@ -10,8 +10,6 @@ EngineEntry BulletEntryWithoutEngine() {
   entry.kind = EngineKind::kPhysics;
   entry.sections = {BulletSection()};
   entry.agreement_tolerances = PhysicsAgreementTolerances();
-  entry.plot_colour = "#d62728";
-  entry.plot_dash = "5";
   return entry;
 }
 

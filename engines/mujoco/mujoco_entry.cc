@@ -10,8 +10,6 @@ EngineEntry MujocoEntryWithoutEngine() {
   entry.kind = EngineKind::kPhysics;
   entry.sections = {MujocoSection()};
   entry.agreement_tolerances = PhysicsAgreementTolerances();
-  entry.plot_colour = "#8c564b";
-  entry.plot_dash = "6";
   return entry;
 }
 

@@ -39,8 +39,6 @@ EngineEntry CoupledEngineEntry() {
   entry.description = CoupledEngine().description();
   entry.kind = EngineKind::kNative;
   entry.make = [] { return std::make_unique<CoupledEngine>(); };
-  entry.plot_colour = "#1f77b4";
-  entry.plot_dash = "1";
   return entry;
 }
 

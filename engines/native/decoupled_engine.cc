@@ -97,8 +97,6 @@ EngineEntry DecoupledEngineEntry() {
   entry.description = DecoupledEngine().description();
   entry.kind = EngineKind::kNative;
   entry.make = [] { return std::make_unique<DecoupledEngine>(); };
-  entry.plot_colour = "#ff7f0e";
-  entry.plot_dash = "2";
   return entry;
 }
 

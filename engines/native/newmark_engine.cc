@@ -43,8 +43,6 @@ EngineEntry NewmarkEngineEntry() {
   entry.description = NewmarkEngine().description();
   entry.kind = EngineKind::kNative;
   entry.make = [] { return std::make_unique<NewmarkEngine>(); };
-  entry.plot_colour = "#2ca02c";
-  entry.plot_dash = "4";
   return entry;
 }
 

@@ -10,8 +10,6 @@ EngineEntry OdeEntryWithoutEngine() {
   entry.kind = EngineKind::kPhysics;
   entry.sections = {OdeSection()};
   entry.agreement_tolerances = PhysicsAgreementTolerances();
-  entry.plot_colour = "#9467bd";
-  entry.plot_dash = "3";
   return entry;
 }
 

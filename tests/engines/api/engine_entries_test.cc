@@ -5,10 +5,13 @@
 
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/base/error.h"
 #include "core/compare/compare_section.h"
 #include "core/io/scenario_loader.h"
+#include "engines/api/plot_style.h"
 #include "tests/support/registry_engines.h"
 
 namespace slidelab {
@@ -81,6 +84,63 @@ TEST(EngineEntries, EveryEngineHasItsOwnPlotColour) {
     EXPECT_EQ(colour.size(), 7u) << name << ": " << colour;  // #rrggbb
     EXPECT_TRUE(colours.insert(colour).second) << name << " shares the colour " << colour;
   }
+}
+
+// A gnuplot dash pattern "(d1,g1,d2,g2,...)" of positive lengths with every gap at least `min_gap`
+// line widths. gnuplot's numbered dash types are solid from dt 6 on (as mujoco's "6" was drawn,
+// hiding the reference where they agreed), so a number is not accepted.
+bool IsDashPattern(const std::string& dash, double min_gap) {
+  if (dash.size() < 5 || dash.front() != '(' || dash.back() != ')') return false;
+  std::vector<double> lengths;
+  std::size_t at = 1;
+  while (at < dash.size() - 1) {
+    std::size_t used = 0;
+    lengths.push_back(std::stod(dash.substr(at), &used));
+    at += used;
+    if (dash[at] == ',') ++at;
+  }
+  if (lengths.size() < 2 || lengths.size() % 2) return false;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    if (!(lengths[i] > 0) || (i % 2 == 1 && lengths[i] < min_gap)) return false;
+  }
+  return true;
+}
+
+// Every engine is drawn dashed when it is not the reference (which is solid, drawn first and
+// thicker), each in its own rhythm and colour: where engines agree, every one shows along the line.
+TEST(EngineEntries, EveryEngineHasItsOwnDashedPlotStyle) {
+  std::set<std::string> dashes;
+  for (const auto& name : EngineRegistry::Global().names()) {
+    const std::string& dash = EngineRegistry::Global().Entry(name).plot_dash;
+    EXPECT_TRUE(IsDashPattern(dash, 4.0)) << name << ": " << dash;
+    EXPECT_TRUE(dashes.insert(dash).second) << name << " shares the dash " << dash;
+  }
+}
+
+// An engine added without a style gets one from its index: new engines need not pick one, and the
+// first 90 differ from each other in colour or dash. A style given by the entry is kept.
+TEST(EngineEntries, StylesComeFromTheRegistryIndex) {
+  std::set<std::pair<std::string, std::string>> styles;
+  for (int i = 0; i < 90; ++i) {
+    const PlotStyle style = PlotStyleForIndex(i);
+    EXPECT_TRUE(IsDashPattern(style.dash, 4.0)) << i << ": " << style.dash;
+    EXPECT_TRUE(styles.insert({style.colour, style.dash}).second) << i;
+  }
+  EngineRegistry registry;
+  EngineEntry first, second, chosen;
+  first.name = "first";
+  second.name = "second";
+  chosen.name = "chosen";
+  chosen.plot_colour = "#000000";
+  chosen.plot_dash = "(1,9)";
+  registry.Add(first);
+  registry.Add(second);
+  registry.Add(chosen);
+  EXPECT_EQ(registry.Entry("first").plot_colour, PlotStyleForIndex(0).colour);
+  EXPECT_EQ(registry.Entry("second").plot_dash, PlotStyleForIndex(1).dash);
+  EXPECT_NE(registry.Entry("first").plot_colour, registry.Entry("second").plot_colour);
+  EXPECT_EQ(registry.Entry("chosen").plot_colour, "#000000");
+  EXPECT_EQ(registry.Entry("chosen").plot_dash, "(1,9)");
 }
 
 }  // namespace
