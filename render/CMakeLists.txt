@@ -23,6 +23,6 @@ target_include_directories(slidelab_osmesa_header INTERFACE ${OSMESA_INCLUDE_DIR
 target_compile_definitions(slidelab_osmesa_header INTERFACE SLIDELAB_OSMESA_SONAME="${OSMESA_SONAME}")
 
 slidelab_layer(NAME render FOLDER render
-  SOURCES animation.cc bitmap_font.cc body_pose.cc camera.cc frame_renderer.cc gl_api.cc osmesa_context.cc overlay.cc png_writer.cc render_job.cc rod_curve.cc scene_mesh.cc strip_chart.cc video_encoder.cc
+  SOURCES animation.cc bitmap_font.cc body_pose.cc camera.cc frame_renderer.cc gl_api.cc osmesa_context.cc overlay.cc png_writer.cc render_job.cc rod_curve.cc scene_mesh.cc strip_chart.cc text_fit.cc video_encoder.cc yuv420.cc
   DEPENDS slidelab_model slidelab_signal fmt::fmt
   PRIVATE_DEPENDS slidelab_osmesa_header PkgConfig::LIBPNG ${CMAKE_DL_LIBS})

@@ -6,12 +6,14 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "render/bitmap_font.h"
+#include "render/text_fit.h"
 
 namespace slidelab::render {
 
 namespace {
 
-constexpr int kPanelCharacters = 30;  // the text panel's fixed width, in characters
+constexpr std::size_t kPanelCharacters = 30;  // the text panel's fixed width, in characters
 constexpr int kPanelLines = 4;
 
 // The axis half-span of the sliding chart (mm): the largest |sliding| rounded up to 1, 2, 2.5 or 5 x 10^k.
@@ -30,10 +32,24 @@ std::vector<double> ScaledColumn(const Result& result, const std::string& name, 
   return values;
 }
 
+std::vector<AnimationTile> TilesOf(const std::vector<const Result*>& results) {
+  std::vector<AnimationTile> tiles;
+  for (const Result* result : results) tiles.push_back({result, "", "", ""});
+  return tiles;
+}
+
 }  // namespace
 
 Animation::Animation(const std::vector<const Result*>& results, const AnimationSettings& settings)
+    : Animation(TilesOf(results), settings) {}
+
+Animation::Animation(const std::vector<AnimationTile>& sources, const AnimationSettings& settings)
     : settings_(settings) {
+  std::vector<const Result*> results;
+  for (const AnimationTile& source : sources) {
+    run_index_.push_back(source.result ? static_cast<int>(results.size()) : -1);
+    if (source.result) results.push_back(source.result);
+  }
   if (results.empty()) throw InputError("nothing to render: no results");
   if (!(settings.exaggeration > 0) || !std::isfinite(settings.exaggeration)) {
     throw InputError("--exaggerate must be a positive number (got " + fmt::format("{}", settings.exaggeration) + ")");
@@ -50,9 +66,10 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
   }
 
   // One grid of equal tiles: a row for up to three, else as square as it goes.
+  const int tile_count = static_cast<int>(sources.size());
   const int n = static_cast<int>(results.size());
-  const int columns = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(double(n))));
-  const int rows = (n + columns - 1) / columns;
+  const int columns = tile_count <= 3 ? tile_count : static_cast<int>(std::ceil(std::sqrt(double(tile_count))));
+  const int rows = (tile_count + columns - 1) / columns;
   const int tile_width = settings.width / columns, tile_height = settings.height / rows;
   text_scale_ = std::max(1, std::min(tile_height / 300, tile_width / 260));
 
@@ -120,9 +137,18 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
 
   const int line_height = (Overlay::TextHeight(text_scale_) * 4) / 3 + 2;
   const int margin = 8;
-  for (int i = 0; i < n; ++i) {
+  const double range = ChartRange(max_sliding_mm);
+  for (const Result* result : results) {
+    charts_.emplace_back(result->column("time"), ScaledColumn(*result, "sliding_disp", 1000.0), settings.from,
+                         settings.to, range, "sliding_disp (mm)");
+  }
+  for (int i = 0; i < tile_count; ++i) {
+    const AnimationTile& source = sources[i];
     TileLayout tile;
-    tile.result = results[i];
+    tile.result = source.result;
+    tile.engine = source.result ? source.result->engine : source.engine;
+    tile.scenario = source.result ? source.result->scenario->name : source.scenario;
+    tile.failure = source.result ? "" : source.failure;
     tile.viewport = {(i % columns) * tile_width, (i / columns) * tile_height, tile_width, tile_height};
     tile.text_area = {margin, margin, Overlay::TextWidth(std::string(kPanelCharacters, 'x'), text_scale_) + 2 * margin,
                       kPanelLines * line_height + margin};
@@ -133,14 +159,11 @@ Animation::Animation(const std::vector<const Result*>& results, const AnimationS
     const double text_bottom_ndc = 1.0 - 2.0 * (tile.text_area.y + tile.text_area.height + margin) / tile_height;
     tile.camera = FitCamera(box, double(tile_width) / tile_height, {-0.94, chart_top_ndc, 0.94, text_bottom_ndc});
     tile.stage = stage;
-    tile.stage.incline_rad = results[i]->scenario->incline_rad();
+    if (source.result) tile.stage.incline_rad = source.result->scenario->incline_rad();
     // Rods drawn at least about 1.5 pixels across, whatever their scale.
     const double metres_per_pixel = (box.hi.z() - box.lo.z()) / ((text_bottom_ndc - chart_top_ndc) / 2 * tile_height);
     tile.stage.min_rod_radius = 0.75 * metres_per_pixel;
     tiles_.push_back(tile);
-    const double range = ChartRange(max_sliding_mm);
-    charts_.emplace_back(results[i]->column("time"), ScaledColumn(*results[i], "sliding_disp", 1000.0), settings.from,
-                         settings.to, range, "sliding_disp (mm)");
   }
 }
 
@@ -159,7 +182,7 @@ void Animation::DrawText(const TileLayout& tile, const BodyPose& pose, Overlay* 
   overlay->Fill(panel, {1.0f, 1.0f, 1.0f, 0.78f});
   const Rgba ink{0.10f, 0.10f, 0.12f, 1.0f};
   int x = panel.x + 8, y = panel.y + 6;
-  overlay->Text(x, y, result.engine + "  " + result.scenario->name, s, ink);
+  overlay->Text(x, y, NameLine(tile), s, ink);
   y += line_height;
   overlay->Text(x, y, fmt::format("t = {:7.3f} s", pose.time), s, ink);
   y += line_height;
@@ -175,8 +198,37 @@ void Animation::DrawText(const TileLayout& tile, const BodyPose& pose, Overlay* 
   y += line_height;
   const double x_factor = settings_.exaggeration;
   const std::string scale = x_factor == 1.0 ? "drawn to scale"
-                                            : fmt::format("sliding, deformation x{:g}", x_factor);
+                                            : Ellipsize(fmt::format("sliding, deformation x{:g}", x_factor), kPanelCharacters);
   overlay->Text(x, y, scale, s, x_factor == 1.0 ? ink : Rgba{0.75f, 0.10f, 0.55f, 1.0f});
+}
+
+void Animation::DrawFailure(const TileLayout& tile, Overlay* overlay) const {
+  const int s = text_scale_;
+  const int line_height = (Overlay::TextHeight(s) * 4) / 3 + 2;
+  const PixelRect& panel = tile.text_area;
+  overlay->Fill(panel, {1.0f, 1.0f, 1.0f, 0.78f});
+  const Rgba ink{0.10f, 0.10f, 0.12f, 1.0f}, red{0.85f, 0.12f, 0.10f, 1.0f};
+  const int x = panel.x + 8;
+  overlay->Text(x, panel.y + 6, NameLine(tile), s, ink);
+  const std::string banner = "RUN FAILED";
+  const int banner_y = panel.y + 6 + line_height;
+  overlay->Fill({x - 3, banner_y - 3, Overlay::TextWidth(banner, s) + 6, Overlay::TextHeight(s) + 4}, red);
+  overlay->Text(x, banner_y, banner, s, {1.0f, 1.0f, 1.0f, 1.0f});
+  // The reason, wrapped across the tile under the panel, in as many lines as fit above the chart.
+  const int width = tile.viewport.width - 2 * panel.x;
+  const int top = panel.y + panel.height + 8, bottom = tile.chart_area.y - 8;
+  const std::size_t columns = std::max(1, (width - 16) / (FontAtlas::kCellWidth * s));
+  const std::size_t rows = std::max(1, (bottom - top - 12) / line_height);
+  const std::vector<std::string> lines = WrapText(tile.failure, columns, rows);
+  overlay->Fill({panel.x, top, width, static_cast<int>(lines.size()) * line_height + 12}, {1.0f, 1.0f, 1.0f, 0.78f});
+  for (std::size_t i = 0; i < lines.size(); ++i) overlay->Text(x, top + 6 + static_cast<int>(i) * line_height, lines[i], s, red);
+}
+
+// "engine  scenario", the scenario's name shortened in its middle when the line is wider than the panel.
+std::string Animation::NameLine(const TileLayout& tile) {
+  const std::size_t room = kPanelCharacters > tile.engine.size() + 2 ? kPanelCharacters - tile.engine.size() - 2 : 0;
+  if (room < 8) return Ellipsize(tile.engine + "  " + tile.scenario, kPanelCharacters);
+  return tile.engine + "  " + Ellipsize(tile.scenario, room);
 }
 
 void Animation::Compose(double t, std::vector<TileDrawList>* draw_lists) const {
@@ -184,14 +236,18 @@ void Animation::Compose(double t, std::vector<TileDrawList>* draw_lists) const {
   for (std::size_t i = 0; i < tiles_.size(); ++i) {
     const TileLayout& tile = tiles_[i];
     TileDrawList& list = (*draw_lists)[i];
-    const BodyPose pose = samplers_[i].At(t);
     list.viewport = tile.viewport;
     list.camera = tile.camera;
     list.scene.clear();
-    AppendScene(*tile.result->scenario, tile.stage, pose, &list.scene);
     list.overlay.Clear();
-    DrawText(tile, pose, &list.overlay);
-    charts_[i].Draw(tile.chart_area, t, &list.overlay);
+    if (tile.result) {
+      const BodyPose pose = samplers_[run_index_[i]].At(t);
+      AppendScene(*tile.result->scenario, tile.stage, pose, &list.scene);
+      DrawText(tile, pose, &list.overlay);
+      charts_[run_index_[i]].Draw(tile.chart_area, t, &list.overlay);
+    } else {
+      DrawFailure(tile, &list.overlay);
+    }
     // Thin lines between neighbouring tiles.
     const Rgba line{0.35f, 0.35f, 0.38f, 1.0f};
     if (tile.viewport.x + 2 * tile.viewport.width <= settings_.width) {

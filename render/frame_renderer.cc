@@ -304,4 +304,12 @@ void FrameRenderer::ReadBack(Image* image) {
   for (int y = 0; y < height_; ++y) std::memcpy(image->rgb.data() + y * row, readback_.data() + (height_ - 1 - y) * row, row);
 }
 
+void FrameRenderer::ReadBackRgba(std::vector<std::uint8_t>* rgba) {
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  rgba->resize(static_cast<std::size_t>(width_) * height_ * 4);
+  gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba->data());
+  CheckGlError(gl_, "reading a frame back");
+}
+
 }  // namespace slidelab::render

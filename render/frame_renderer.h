@@ -33,6 +33,9 @@ class FrameRenderer {
   void Draw(const std::vector<TileDrawList>& tiles);
   // The frame last drawn, top row first.
   void ReadBack(Image* image);
+  // The same as OpenGL holds it, RGBA and the bottom row first (PixelLayout::kRgbaBottomUp): read
+  // without conversion or flip, for the video encoder to convert on its own thread.
+  void ReadBackRgba(std::vector<std::uint8_t>* rgba);
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }

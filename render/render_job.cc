@@ -47,10 +47,10 @@ RenderReport RenderAnimation(const Animation& animation, const GlContext& contex
   for (std::size_t k = 0; k < times.size(); ++k) {
     animation.Compose(times[k], &tiles);
     renderer.Draw(tiles);
-    renderer.ReadBack(&image);
     if (video) {
-      video->AddFrame(image);
+      video->AddFrame(PixelLayout::kRgbaBottomUp, [&](std::vector<std::uint8_t>* rgba) { renderer.ReadBackRgba(rgba); });
     } else {
+      renderer.ReadBack(&image);
       WritePng(image, (std::filesystem::path(output) / fmt::format("frame_{:06d}.png", k)).string());
     }
     progress.Advance();

@@ -37,8 +37,10 @@ std::vector<std::string> FfmpegArguments(const std::string& ffmpeg, int width, i
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  // yuv420p in: the frames are converted by the writer thread (render/yuv420.h), half the bytes
+  // of rgb24 through the pipe and no conversion in ffmpeg.
   return {ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
-          "-pix_fmt", "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0",
+          "-pix_fmt", "yuv420p", "-s", size, "-framerate", rate, "-i", "pipe:0",
           // superfast: 27% less encoding CPU than veryfast at the same crf (PSNR within 0.03 dB on
           // the study's frames), for files about 2.4 times larger (~6 MB for the study's 34 s).
           "-c:v", "libx264", "-preset", "superfast", "-crf", "18", "-pix_fmt", "yuv420p",
@@ -55,8 +57,9 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
 }
 
 void VideoEncoder::WriteFrames() {
+  std::vector<std::uint8_t> yuv;
   while (true) {
-    std::vector<std::uint8_t> frame;
+    Frame frame;
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
@@ -65,11 +68,15 @@ void VideoEncoder::WriteFrames() {
       queue_.pop_front();
     }
     changed_.notify_all();
-    const bool written = write_error_.empty() && ffmpeg_.Write(frame.data(), frame.size());
+    bool written = write_error_.empty();
+    if (written) {
+      ToYuv420(frame.pixels.data(), frame.layout, width_, height_, &yuv);
+      written = ffmpeg_.Write(yuv.data(), yuv.size());
+    }
     const int error = errno;
     std::lock_guard lock(mutex_);
     if (!written && write_error_.empty()) write_error_ = std::strerror(error);
-    spare_.push_back(std::move(frame));
+    spare_.push_back(std::move(frame.pixels));
   }
 }
 
@@ -98,19 +105,29 @@ void VideoEncoder::AddFrame(const Image& frame) {
   if (frame.width != width_ || frame.height != height_) {
     throw std::logic_error("a frame of another size was given to the video encoder");
   }
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < 2 || !write_error_.empty(); });
-  if (!write_error_.empty()) {
-    throw std::runtime_error("ffmpeg stopped taking frames (" + write_error_ + "); see its message above");
-  }
+  AddFrame(PixelLayout::kRgbTopDown, [&](std::vector<std::uint8_t>* buffer) { buffer->assign(frame.rgb.begin(), frame.rgb.end()); });
+}
+
+void VideoEncoder::AddFrame(PixelLayout layout, const std::function<void(std::vector<std::uint8_t>*)>& fill) {
   std::vector<std::uint8_t> buffer;
-  if (!spare_.empty()) {
-    buffer = std::move(spare_.back());
-    spare_.pop_back();
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.size() < 2 || !write_error_.empty(); });
+    if (!write_error_.empty()) {
+      throw std::runtime_error("ffmpeg stopped taking frames (" + write_error_ + "); see its message above");
+    }
+    if (!spare_.empty()) {
+      buffer = std::move(spare_.back());
+      spare_.pop_back();
+    }
   }
-  buffer.assign(frame.rgb.begin(), frame.rgb.end());
-  queue_.push_back(std::move(buffer));
-  lock.unlock();
+  fill(&buffer);  // outside the lock: the writer converts and writes the frame before meanwhile
+  const std::size_t expected = static_cast<std::size_t>(width_) * height_ * (layout == PixelLayout::kRgbTopDown ? 3 : 4);
+  if (buffer.size() != expected) throw std::logic_error("a frame of another size was given to the video encoder");
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back({std::move(buffer), layout});
+  }
   changed_.notify_all();
 }
 

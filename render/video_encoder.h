@@ -1,12 +1,14 @@
 #pragma once
 // MP4 video (H.264, yuv420p) by piping raw RGB frames to an ffmpeg process (Debian ffmpeg). The
 // file is written under a temporary name beside the target and renamed into place by Finish(), so an
-// interrupted render leaves no half video. A writer thread feeds ffmpeg while the next frame is
-// drawn, so drawing and encoding overlap.
+// interrupted render leaves no half video. A writer thread converts each frame to yuv420p
+// (render/yuv420.h) and feeds ffmpeg while the next frame is drawn, so drawing, converting and
+// encoding overlap.
 
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -15,6 +17,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/child_process.h"
 #include "render/image.h"
+#include "render/yuv420.h"
 
 namespace slidelab::render {
 
@@ -34,6 +37,9 @@ class VideoEncoder {
   // Queues a copy of the frame (waits while two are queued). Throws std::runtime_error when ffmpeg
   // has stopped taking frames.
   void AddFrame(const Image& frame);
+  // The same, the frame's pixels in `layout` written by `fill` straight into a buffer the encoder
+  // reuses (a renderer reading back into it: no copy on the drawing thread).
+  void AddFrame(PixelLayout layout, const std::function<void(std::vector<std::uint8_t>*)>& fill);
   // Ends the stream, waits for ffmpeg and renames the video into place; throws when ffmpeg failed.
   void Finish();
 
@@ -47,7 +53,11 @@ class VideoEncoder {
   std::thread writer_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::vector<std::uint8_t>> queue_;  // frames waiting for ffmpeg
+  struct Frame {
+    std::vector<std::uint8_t> pixels;
+    PixelLayout layout = PixelLayout::kRgbTopDown;
+  };
+  std::deque<Frame> queue_;  // frames waiting for ffmpeg
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers to reuse
   bool closing_ = false;
   std::string write_error_;

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -59,22 +60,28 @@ void ParseSize(const std::string& text, int* width, int* height) {
 
 bool IsResultJson(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
-// The output's name: one tile <scenario>.<engine>; several join what differs with '+'.
-std::string OutputStem(const std::vector<Result>& results) {
+// The output's name: one tile <scenario>.<engine>; several join what differs with '+' (a failed
+// run's tile counts: the name does not depend on which runs failed).
+std::string OutputStem(const std::vector<render::AnimationTile>& tiles) {
+  std::vector<std::pair<std::string, std::string>> runs;  // scenario, engine
+  for (const auto& tile : tiles) {
+    runs.emplace_back(tile.result ? tile.result->scenario->name : tile.scenario,
+                      tile.result ? tile.result->engine : tile.engine);
+  }
   bool one_scenario = true, one_engine = true;
-  for (const auto& r : results) {
-    one_scenario = one_scenario && r.scenario->name == results.front().scenario->name;
-    one_engine = one_engine && r.engine == results.front().engine;
+  for (const auto& [scenario, engine] : runs) {
+    one_scenario = one_scenario && scenario == runs.front().first;
+    one_engine = one_engine && engine == runs.front().second;
   }
   std::string scenarios, engines, both;
-  for (const auto& r : results) {
+  for (const auto& [scenario, engine] : runs) {
     const std::string sep = both.empty() ? "" : "+";
-    scenarios += sep + r.scenario->name;
-    engines += sep + r.engine;
-    both += sep + r.scenario->name + "." + r.engine;
+    scenarios += sep + scenario;
+    engines += sep + engine;
+    both += sep + scenario + "." + engine;
   }
-  if (one_scenario) return results.front().scenario->name + "." + engines;
-  if (one_engine) return scenarios + "." + results.front().engine;
+  if (one_scenario) return runs.front().first + "." + engines;
+  if (one_engine) return scenarios + "." + runs.front().second;
   return both;
 }
 
@@ -150,18 +157,37 @@ int Render(const RenderOptions& options) {
   std::vector<std::shared_ptr<const Scenario>> scenarios;  // shared with the Results
   for (auto& scenario : loaded) scenarios.push_back(std::make_shared<const Scenario>(std::move(scenario)));
   int exit_code = kExitOk;
+  // The tiles in order: each a Result's index, or a failed run (index -1) drawn with its reason.
+  std::vector<render::AnimationTile> order;
+  std::vector<int> order_result;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    order.push_back({});
+    order_result.push_back(static_cast<int>(i));
+  }
+  std::string failures;
   for (const auto& shared_scenario : scenarios) {
     const Scenario& scenario = *shared_scenario;
     for (const auto& engine_name : engines) {
       try {
         results.push_back(RunWithProgress(EngineRegistry::Global().Get(engine_name), shared_scenario, options.progress));
         std::cerr << "ran " << scenario.name << " with " << engine_name << " (" << results.back().wall_time_s << " s)\n";
+        order.push_back({});
+        order_result.push_back(static_cast<int>(results.size()) - 1);
       } catch (const UnsupportedError& error) {
         std::cerr << "slidelab: skipped: " << error.what() << "\n";
-        exit_code = kExitUnsupported;
+        if (exit_code != kExitRunFailed) exit_code = kExitUnsupported;
+      } catch (const RunError& error) {
+        // The other runs are still drawn; this one's tile says why it has no scene, and the command
+        // ends with exit 4.
+        std::cerr << "slidelab: run failed: " << scenario.name << " with " << engine_name << ": " << error.what() << "\n";
+        failures += std::string(failures.empty() ? "" : "; ") + scenario.name + " with " + engine_name + ": " + error.what();
+        exit_code = kExitRunFailed;
+        order.push_back({nullptr, engine_name, scenario.name, error.what()});
+        order_result.push_back(-1);
       }
     }
   }
+  if (results.empty() && !failures.empty()) throw RunError("nothing to render: every run failed (" + failures + ")");
   if (results.empty()) throw UnsupportedError("nothing to render: no engine could run the scenarios");
 
   render::AnimationSettings settings;
@@ -175,9 +201,10 @@ int Render(const RenderOptions& options) {
   }
   settings.from = options.from.value_or(start);
   settings.to = options.to.value_or(end);
-  std::vector<const Result*> tiles;
-  for (const auto& r : results) tiles.push_back(&r);
-  const render::Animation animation(tiles, settings);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (order_result[i] >= 0) order[i].result = &results[order_result[i]];
+  }
+  const render::Animation animation(order, settings);
 
   render::OutputSettings output;
   output.fps = options.fps;
@@ -185,7 +212,7 @@ int Render(const RenderOptions& options) {
   output.samples = options.msaa;
   output.png_frames = options.frames;
   output.progress = options.progress;  // drawn only when stderr is a terminal
-  const std::string stem = OutputStem(results);
+  const std::string stem = OutputStem(order);
   if (options.still) {
     const std::string png = (std::filesystem::path(options.out) / fmt::format("{}.t{:g}.png", stem, *options.still)).string();
     render::RenderStill(animation, *context, options.msaa, *options.still, png);

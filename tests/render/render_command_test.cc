@@ -117,6 +117,31 @@ TEST(RenderCommand, OnlyRenderLoadsOsMesa) {
   EXPECT_THAT(still.output, ::testing::HasSubstr("libOSMesa"));
 }
 
+// One run failing (RunError) used to stop the whole command: the other tiles are drawn, the failed
+// one says why, and the command ends with exit 4. Here a saved run beside a block on a 60 degree
+// slope with friction 0.1, whose sliding passes the native solver's runaway limit (1 km) at 15.8 s.
+TEST(RenderCommand, AFailedRunIsDrawnAsItsReasonAndExitsFour) {
+  const fs::path out = Fresh("failed");
+  const Outcome run = Slidelab("", "run " + kFree + kShort + " --engines coupled --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string slope = std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/agreement/incline_downslope.yaml";
+  const Outcome render = Slidelab("", "render " + (out / "botero_romo_free.coupled.json").string() + " " + slope +
+                                          " --engines newmark --set interface.incline_deg=60 --set interface.friction.static=0.1"
+                                          " --set interface.friction.kinetic=0.1 --set excitation.duration=20"
+                                          " --size 320x180 --still 1 --out " + out.string());
+  EXPECT_EQ(render.exit_code, 4) << render.output;
+  EXPECT_THAT(render.output, ::testing::HasSubstr("run failed: agreement_incline_downslope with newmark: the native "
+                                                  "solver stopped at t = "));
+  EXPECT_TRUE(fs::exists(out / "botero_romo_free.coupled+agreement_incline_downslope.newmark.t1.png")) << render.output;
+  // Every run failed: nothing to draw, exit 4, no picture.
+  const Outcome none = Slidelab("", "render " + slope + " --engines newmark --set interface.incline_deg=60"
+                                        " --set interface.friction.static=0.1 --set interface.friction.kinetic=0.1"
+                                        " --set excitation.duration=20 --size 320x180 --still 1 --out " + out.string());
+  EXPECT_EQ(none.exit_code, 4) << none.output;
+  EXPECT_THAT(none.output, ::testing::HasSubstr("nothing to render: every run failed"));
+  EXPECT_FALSE(fs::exists(out / "agreement_incline_downslope.newmark.t1.png"));
+}
+
 TEST(RenderCommand, BadSizeExitsTwo) {
   const Outcome run = Slidelab("", "render " + kFree + " --size 1280by720");
   EXPECT_EQ(run.exit_code, 2) << run.output;

@@ -45,7 +45,13 @@ TEST(VideoEncoder, DecodedFrameMatchesTheRenderedOne) {
       renderer.Draw(tiles);
       drawn.emplace_back();
       renderer.ReadBack(&drawn.back());
-      video.AddFrame(drawn.back());
+      // Both ways in: an Image (top row first, RGB) and, as a render does, the GL read-back (RGBA,
+      // bottom row first), every other frame.
+      if (drawn.size() % 2) {
+        video.AddFrame(drawn.back());
+      } else {
+        video.AddFrame(PixelLayout::kRgbaBottomUp, [&](std::vector<std::uint8_t>* rgba) { renderer.ReadBackRgba(rgba); });
+      }
     }
     video.Finish();
   }
@@ -60,7 +66,7 @@ TEST(VideoEncoder, DecodedFrameMatchesTheRenderedOne) {
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t frame_bytes = drawn[0].rgb.size();
   ASSERT_EQ(bytes.size(), frame_bytes * times.size()) << "the MP4 does not hold every frame";
-  for (std::size_t k : {std::size_t{0}, std::size_t{5}, times.size() - 1}) {
+  for (std::size_t k : {std::size_t{0}, std::size_t{5}, std::size_t{6}, times.size() - 1}) {
     double sum_abs = 0, sum_sq = 0;
     for (std::size_t i = 0; i < frame_bytes; ++i) {
       const double d = double(static_cast<std::uint8_t>(bytes[k * frame_bytes + i])) - drawn[k].rgb[i];
