@@ -13,6 +13,18 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 option(SLIDELAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SLIDELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SLIDELAB_WITH_PYTHON "Build the Python module slidelab (python/, docs/python.md)" ON)
+option(SLIDELAB_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; docs/fuzzing.md, scripts/fuzz.sh)" OFF)
+
+# The fuzz build instruments every library it links (coverage for libFuzzer, ASan, UBSan with no
+# recovery, so undefined behaviour stops the run as a crash does): a build of its own (build-fuzz/).
+if(SLIDELAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SLIDELAB_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ in a build folder of its own (scripts/fuzz.sh does)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -38,6 +50,9 @@ endif()
 if(SLIDELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(SLIDELAB_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 # After the tests: the module's pytest suite is one of them.
 if(SLIDELAB_WITH_PYTHON)

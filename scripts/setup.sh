@@ -24,6 +24,7 @@ PACKAGES=(
   python3-dev pybind11-dev                  # the Python module (python/, docs/python.md), for Debian's python3
   python3-numpy python3-pandas              # its arrays and DataFrames
   python3-pytest python3-matplotlib         # its test suite (python/tests) and docs/python.md's figure
+  clang libclang-rt-14-dev                  # the fuzz targets (fuzz/, scripts/fuzz.sh): clang's libFuzzer, ASan, UBSan
 )
 
 missing=()

@@ -1,0 +1,54 @@
+# Agreement suite: a recorded motion. The first 18 s (to the 95 % point of its Arias intensity) of
+# Loma Prieta 1989, Los Gatos Presentation Center, 0 degrees (PGA 0.966 g), read from the project's
+# records (data/records, public domain, from SLAMMER's bundle; dt 0.005 s from its index.csv), drive
+# a rigid block with a yield acceleration of 0.2 g.
+name: agreement_recorded_motion_loma_prieta
+description: rigid block, yield 0.2 g, LomaPrieta1989 LGP-000 (first 18 s), two-way sliding
+body:
+  kind: rigid
+  base: {mass: 50.0, size: [0.60, 0.50, 0.10]}     # kg; m
+interface:
+  condition: free
+  friction: {law: coulomb, static: 0.2, kinetic: 0.2}   # yield 0.2 g = 1.96 m/s2
+excitation:
+  kind: record
+  file: ../../data/records/LomaPrieta1989_LGP-000   # relative to this file's folder
+  format: column
+  units: g
+  dt: 0.005          # s, from data/records/index.csv
+  duration: 18.0    # s, the strong part (every slip of more than a few mm is in it)
+  tail: 1.0         # s of rest so that the block stops
+simulation: {output_dt: 0.002}   # s
+compare:
+  reference: coupled
+  zoom_start: 8.0   # s, the strong pulse
+  zoom_end: 10.0   # s
+  tolerances:
+    # Native formulations on a rigid body: the same exact block solution under the same piecewise
+    # linear record (see rigid_stick_slip.yaml).
+    newmark: &rigid_native
+      nrmse_sliding_disp: 1.0e-6
+      permanent_sliding_abs: 1.0e-6
+      sliding_peak_to_peak_rel: 1.0e-6
+      rms_base_acc: 1.0e-3
+      event_shift_max: 1.0e-6
+      events_unmatched: 0
+      energy_friction_rel: 1.0e-6
+      energy_input_rel: 1.0e-6
+    decoupled: *rigid_native
+    # Physics engines, step h = 1e-4 s, with the tolerances of recorded_motion.yaml (their reasons are
+    # there). Measured here: permanent sliding 3.2e-6 m of 95.6 mm, NRMSE 1.0e-5, peak-to-peak
+    # 3.2e-6, heat 4.3e-5, events within 0.23 ms, all 62 matched; bullet and ode alike.
+    bullet: &rigid_physics
+      permanent_sliding_abs: 5.0e-4       # m
+      nrmse_sliding_disp: 2.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 2.0e-3    # 1
+      energy_friction_rel: 2.0e-3         # 1: mu N times the path slid
+      # s: a transition lands on the 1e-4 s step and is seen at the end of the step after it
+      # (2 steps, measured up to 0.23 ms); 5 steps leave room for a slow crossing of the yield level,
+      # far below the 20 ms of the coefficient switched a step late (fixed, docs/engines.md).
+      event_shift_max: 5.0e-4
+      events_unmatched: 0   # count: every slip start and end is found, none extra
+    ode: *rigid_physics
+    # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
+    mujoco: *rigid_physics
