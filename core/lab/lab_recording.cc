@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/base/content_hash.h"
 #include "core/base/error.h"
 #include "core/base/text_file.h"
 #include "core/base/text_split.h"
@@ -71,6 +72,8 @@ struct Sidecar {
   YAML::Node time_offset_node;  // where the sidecar gives it
   std::string description;
   bool synthetic = false;
+  std::string csv_hash;  // empty: not given (a rig's sidecar; synth-lab writes one)
+  YAML::Node csv_hash_node;
 };
 
 Sidecar ReadSidecar(std::string_view text, const std::string& path) {
@@ -82,6 +85,8 @@ Sidecar ReadSidecar(std::string_view text, const std::string& path) {
   if (root["time_offset"].IsDefined()) sidecar.time_offset_node.reset(root["time_offset"]);
   sidecar.description = top.text("description", "");
   sidecar.synthetic = top.boolean("synthetic", false);
+  sidecar.csv_hash = top.text("csv_hash", "");
+  if (root["csv_hash"].IsDefined()) sidecar.csv_hash_node.reset(root["csv_hash"]);
   auto string_map = [&](const std::string& key, std::map<std::string, std::pair<std::string, YAML::Node>>* out) {
     if (!top.has(key)) return;
     MappingReader section = top.child(key);
@@ -96,13 +101,17 @@ Sidecar ReadSidecar(std::string_view text, const std::string& path) {
   if (top.has("ignore")) {
     const YAML::Node list = root["ignore"];
     if (!list.IsSequence()) FailAt(path, list, "ignore", "must be a list of the file's column names", "a single value or mapping");
-    for (const auto& item : list) sidecar.ignore[item.as<std::string>()] = YAML::Node(item);
+    for (const auto& item : list) {
+      if (!item.IsScalar()) FailAt(path, item, "ignore", "must be a list of the file's column names", "a list or mapping in it");
+      sidecar.ignore[item.Scalar()] = YAML::Node(item);
+    }
   }
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     if (key != "time_offset" && key != "description" && key != "synthetic" && key != "rename" && key != "units" &&
-        key != "ignore") {
-      FailAt(path, entry.first, key, "is not a sidecar key (units, rename, time_offset, ignore, description, synthetic)",
+        key != "ignore" && key != "csv_hash") {
+      FailAt(path, entry.first, key,
+             "is not a sidecar key (units, rename, time_offset, ignore, description, synthetic, csv_hash)",
              "'" + key + "'");
     }
   }
@@ -150,6 +159,18 @@ LabRecording ParseLabRecording(std::string_view csv_text, const std::string& csv
   recording.time_offset = sidecar.time_offset;
   recording.description = sidecar.description;
   recording.synthetic = sidecar.synthetic;
+  // synth-lab writes the CSV's hash into the sidecar: a CSV and a sidecar of two different runs (a
+  // stop between the two renames) or a CSV edited since are refused, not read as one recording.
+  if (!sidecar.csv_hash.empty()) {
+    const std::string actual = HashHex(Fnv1a(kFnvOffset, csv_text));
+    if (actual != sidecar.csv_hash) {
+      FailAt(sidecar_path, sidecar.csv_hash_node, "csv_hash",
+             "is not the hash of " + csv_path + " (its bytes hash to " + actual + "): the two files are not one "
+             "synth-lab recording (a run stopped between writing them, or the CSV was edited); make it again, or "
+             "remove csv_hash from the sidecar to read an edited CSV",
+             "'" + sidecar.csv_hash + "'");
+    }
+  }
 
   // A spreadsheet's "CSV UTF-8" starts with a byte order mark, which is not part of the first column's name.
   if (csv_text.starts_with("\xEF\xBB\xBF")) csv_text.remove_prefix(3);

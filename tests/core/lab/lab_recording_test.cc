@@ -92,10 +92,29 @@ TEST(LabRecording, BadSidecarsNameFileLineKeyAndValue) {
   EXPECT_EQ(ErrorOf([&] { ParseLabRecording(csv, "r.csv", "rename: {lvdt: sliding_disp}\n", "r.yaml"); }),
             "r.yaml:1: rename.lvdt: names a column the CSV lacks (its columns: time, table_acc, LVDT) (got 'lvdt')");
   EXPECT_EQ(ErrorOf([&] { ParseLabRecording(csv, "r.csv", "ignore: [LVDT]\nunit: {}\n", "r.yaml"); }),
-            "r.yaml:2: unit: is not a sidecar key (units, rename, time_offset, ignore, description, synthetic) (got 'unit')");
+            "r.yaml:2: unit: is not a sidecar key (units, rename, time_offset, ignore, description, synthetic, csv_hash) "
+            "(got 'unit')");
+  // An item of ignore: that is itself a list stopped the command as a failed run ("yaml-cpp: bad
+  // conversion", exit 4); found by fuzz/lab_recording_fuzz.cc.
+  EXPECT_EQ(ErrorOf([&] { ParseLabRecording(csv, "r.csv", "ignore: [[LVDT]]\n", "r.yaml"); }),
+            "r.yaml:1: ignore: must be a list of the file's column names (got a list or mapping in it)");
+  EXPECT_EQ(ErrorOf([&] { ParseLabRecording(csv, "r.csv", "ignore: [LVDT, {a: 1}]\n", "r.yaml"); }),
+            "r.yaml:1: ignore: must be a list of the file's column names (got a list or mapping in it)");
   // A column left out with ignore: is not read at all.
   const LabRecording rec = ParseLabRecording(csv, "r.csv", "ignore: [LVDT]\n", "r.yaml");
   EXPECT_EQ(rec.channels.size(), 1u);
+}
+
+// synth-lab's sidecar names its CSV's hash: a CSV of another run (a stop between the two renames) or
+// one edited since is refused, not read with a sidecar that does not describe it. The reference hash
+// is FNV-1a 64 of the CSV's bytes computed apart from slidelab (Python, the published FNV constants).
+TEST(LabRecording, ASidecarsCsvHashMustBeTheCsvs) {
+  const char* csv = "time,table_acc\n0,1\n0.1,1\n0.2,1\n";
+  EXPECT_EQ(ParseLabRecording(csv, "r.csv", "synthetic: true\ncsv_hash: 3a57ba04030ad84c\n", "r.yaml").time.size(), 3u);
+  EXPECT_EQ(ErrorOf([&] { ParseLabRecording("time,table_acc\n0,1\n0.1,2\n0.2,1\n", "r.csv", "synthetic: true\ncsv_hash: 3a57ba04030ad84c\n", "r.yaml"); }),
+            "r.yaml:2: csv_hash: is not the hash of r.csv (its bytes hash to 8c424511e26f7773): the two files are not one "
+            "synth-lab recording (a run stopped between writing them, or the CSV was edited); make it again, or remove "
+            "csv_hash from the sidecar to read an edited CSV (got '3a57ba04030ad84c')");
 }
 
 }  // namespace
