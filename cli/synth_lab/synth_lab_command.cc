@@ -6,8 +6,10 @@
 #include <iostream>
 
 #include "cli/common/commands.h"
+#include "cli/common/output_name.h"
 #include "core/base/error.h"
 #include "core/io/scenario_loader.h"
+#include "core/lab/lab_recording.h"
 #include "core/lab/synthetic_recording.h"
 #include "engines/api/engine_registry.h"
 #include "engines/builtin_engines.h"
@@ -32,6 +34,11 @@ int SynthLab(const SynthLabOptions& options) {
     throw InputError("--out: the recording must be a .csv file, its sidecar is written beside it as .yaml (got '" +
                      options.out + "')");
   }
+  // The recording's folder and its two files are checked before the run, as every verb's --out.
+  const std::filesystem::path out_folder = std::filesystem::path(options.out).parent_path();
+  CheckOutputFolder(out_folder.empty() ? "." : out_folder.string());
+  CheckOutputTarget(options.out);
+  CheckOutputTarget(SidecarPath(options.out));
   SyntheticLabOptions lab;
   lab.seed = options.seed;
   lab.response_delay = options.lag_ms * 1e-3;

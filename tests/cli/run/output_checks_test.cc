@@ -2,6 +2,7 @@
 // (exit 2, nothing written), not a run failure after other engines wrote their files (docs/outputs.md,
 // "What a failure leaves").
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,41 @@ TEST(OutputChecks, OutThatIsAFileIsBadInputForRunAndBatch) {
                                  std::string(dir) + "/log.txt");
   EXPECT_EQ(batch.exit_code, 2) << batch.output;
   EXPECT_NE(batch.output.find("--out " + out.string() + ": is a file, not a folder"), std::string::npos) << batch.output;
+}
+
+// A folder the user cannot write (mode 0555). root writes any folder whatever its mode, so under
+// root the commands run as the user nobody (setpriv, util-linux), whom the mode stops as it stops a
+// user. Before the check, run and synth-lab ran their engines and failed at the write (exit 4).
+TEST(OutputChecks, AReadOnlyFolderIsBadInputBeforeAnythingRuns) {
+  TestFolder dir("output_checks_read_only");
+  const fs::path base = std::string(dir);
+  const fs::path scenario = base / "tiny.yaml", out = base / "out";
+  std::ofstream(scenario) << std::string(kScenario).substr(0, std::string(kScenario).find("engines:"));
+  fs::create_directories(out);
+  fs::permissions(base, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                            fs::perms::others_exec);
+  fs::permissions(scenario, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  const std::string as_user = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"run " + Quoted(scenario.string()) + " --engines newmark --out " + Quoted(out.string()),
+       "--out " + out.string() + ": the folder cannot be written (Permission denied)"},
+      {"run " + Quoted(scenario.string()) + " --engines newmark --out " + Quoted((out / "sub").string()),
+       "--out " + (out / "sub").string() + ": " + out.string() + " cannot be written, so the folder cannot be made (Permission denied)"},
+      {"synth-lab " + Quoted(scenario.string()) + " --out " + Quoted((out / "rec.csv").string()),
+       "--out " + out.string() + ": the folder cannot be written (Permission denied)"},
+  };
+  for (const auto& c : cases) {
+    const auto run = RunSlidelab(c.args, std::string(dir) + "/log.txt", as_user);
+    EXPECT_EQ(run.exit_code, 2) << c.args << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.args << "\n" << run.output;
+    EXPECT_EQ(FilesIn(out), 0u) << c.args;
+  }
+  fs::permissions(out, fs::perms::owner_all);  // so that the folder can be removed
 }
 
 }  // namespace
