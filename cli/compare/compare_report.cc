@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -270,8 +271,21 @@ nlohmann::ordered_json CompareJson(const CompareRun& run) {
 CompareFiles WriteCompareReport(const CompareRun& run, const std::string& out_dir) {
   const std::filesystem::path dir(out_dir);
   CompareFiles files{(dir / (run.scenario.name + ".compare.md")).string(), (dir / (run.scenario.name + ".compare.json")).string()};
-  WriteFileAtomically(files.markdown, CompareMarkdown(run));
-  WriteFileAtomically(files.json, CompareJson(run).dump(2) + "\n");
+  // Both written out before either is renamed, so a full disk replaces neither (the report of one
+  // run beside the JSON of another); a failed second rename leaves neither.
+  AtomicFile markdown(files.markdown), json(files.json);
+  markdown.Write(CompareMarkdown(run));
+  json.Write(CompareJson(run).dump(2) + "\n");
+  markdown.Prepare();
+  json.Prepare();
+  markdown.Commit();
+  try {
+    json.Commit();
+  } catch (const std::exception&) {
+    std::remove(files.markdown.c_str());
+    std::remove(files.json.c_str());
+    throw;
+  }
   return files;
 }
 

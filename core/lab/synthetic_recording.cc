@@ -1,11 +1,13 @@
 #include "core/lab/synthetic_recording.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 #include <vector>
 
 #include "core/base/atomic_file.h"
+#include "core/base/content_hash.h"
 #include "core/base/error.h"
 #include "core/lab/lab_recording.h"
 
@@ -113,13 +115,30 @@ SyntheticRecording MakeSyntheticRecording(const Scenario& truth, const Result& r
   sidecar << "description: " << Describe(truth, engine, o) << "\n";
   sidecar << "synthetic: true\n";
   if (free) sidecar << "rename: {LVDT: sliding_disp}\nunits: {sliding_disp: mm}\n";
-  return {csv.str(), sidecar.str()};
+  const std::string csv_text = csv.str();
+  sidecar << "csv_hash: " << HashHex(Fnv1a(kFnvOffset, csv_text)) << "   # ties this sidecar to its CSV\n";
+  return {csv_text, sidecar.str()};
 }
 
 std::string WriteSyntheticRecording(const SyntheticRecording& recording, const std::string& csv_path) {
   const std::string sidecar_path = SidecarPath(csv_path);
-  WriteFileAtomically(csv_path, recording.csv);
-  WriteFileAtomically(sidecar_path, recording.sidecar);
+  // Both are written out before either is renamed (a full disk replaces neither), and the sidecar is
+  // renamed first: a stop between the renames leaves the new sidecar beside the old CSV, which its
+  // csv_hash refuses, never a new CSV read without its sidecar (as SI, its LVDT in mm unnamed).
+  AtomicFile csv(csv_path), sidecar(sidecar_path);
+  csv.Write(recording.csv);
+  sidecar.Write(recording.sidecar);
+  csv.Prepare();
+  sidecar.Prepare();
+  sidecar.Commit();
+  try {
+    csv.Commit();
+  } catch (const std::exception&) {
+    // The new sidecar must not stay beside the old CSV: neither is left, and the command says why.
+    std::remove(sidecar_path.c_str());
+    std::remove(csv_path.c_str());
+    throw;
+  }
   return sidecar_path;
 }
 
