@@ -2,6 +2,7 @@
 
 #include "core/compare/compare_section.h"
 #include "engines/bullet/factory.h"
+#include "engines/dart/factory.h"
 #include "engines/mujoco/factory.h"
 #include "engines/native/native_engines.h"
 #include "engines/ode/factory.h"
@@ -25,6 +26,7 @@ void RegisterBuiltinEngines(EngineRegistry* registry) {
   registry->Add(BulletEngineEntry());
   registry->Add(OdeEngineEntry());
   registry->Add(MujocoEngineEntry());
+  registry->Add(DartEngineEntry());
 }
 
 const ScenarioSections& BuiltinScenarioSections() {
