@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages slidelab builds, tests and renders with (only those missing),
 # then configures and builds it in Release under build/. Run as root on a fresh machine.
+# --with-dart also installs libdart-dev and builds the dart engine (-DSLIDELAB_WITH_DART=ON); other
+# arguments go to cmake.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+cmake_args=()
+with_dart=0
+for arg in "$@"; do
+  if [ "$arg" = "--with-dart" ]; then with_dart=1; else cmake_args+=("$arg"); fi
+done
 
 # Every library and tool the build, the tests and the demo use, by Debian package name.
 PACKAGES=(
@@ -25,6 +33,12 @@ PACKAGES=(
   python3-numpy python3-pandas              # its arrays and DataFrames
   python3-pytest python3-matplotlib         # its test suite (python/tests) and docs/python.md's figure
 )
+# The dart engine, only with --with-dart: libdart-dev pulls libboost-all-dev and openmpi (149 packages,
+# 26 MB download, 269 MB installed on Debian 12), far more than the other engines (README).
+if [ "$with_dart" -eq 1 ]; then
+  PACKAGES+=(libdart-dev)
+  cmake_args+=(-DSLIDELAB_WITH_DART=ON)
+fi
 
 missing=()
 for package in "${PACKAGES[@]}"; do
@@ -38,5 +52,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${cmake_args[@]+"${cmake_args[@]}"}
 cmake --build build -j"$(nproc)"

@@ -43,3 +43,6 @@ compare:
     # mujoco (step 1e-4 s, weld: the base joint's dry friction with a 1e9 N limit): measured plate
     # NRMSE 1.9e-5, base NRMSE 2.8e-4, sliding 9.6e-10 m RMS: within the same bounds.
     mujoco: *flexible_physics
+    # dart (step 1e-4 s, weld: the contact's friction with coefficient 1000): measured plate NRMSE
+    # 1.9e-5, base NRMSE 2.8e-4, sliding 3.7e-14 m RMS: within the same bounds.
+    dart: *flexible_physics

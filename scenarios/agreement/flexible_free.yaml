@@ -56,3 +56,6 @@ compare:
     # mujoco (step 1e-4 s, joint dry friction): measured sliding NRMSE 7.7e-5, peak-to-peak 1.5e-4,
     # base NRMSE 8.3e-5, plate NRMSE 4.4e-4, heat 1.5e-4, events within 0.20 ms, all matched.
     mujoco: *flexible_physics
+    # dart (step 1e-4 s, boxed-LCP contact, Dantzig): measured sliding NRMSE 7.2e-5, peak-to-peak 3.9e-5,
+    # plate acceleration NRMSE 4.5e-4, all 18 events within 0.18 ms: mujoco's bounds.
+    dart: *flexible_physics

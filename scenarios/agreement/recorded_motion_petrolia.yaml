@@ -61,3 +61,5 @@ compare:
       events_unmatched: 2                 # count: the 89 us slip above
     # mujoco catches the short slip as ode does (all events matched, within 0.24 ms): ode's bounds.
     mujoco: *rigid_physics
+    # dart catches the short slip as ode does (all 36 events matched, within 0.24 ms): ode's bounds.
+    dart: *rigid_physics

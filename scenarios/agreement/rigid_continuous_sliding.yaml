@@ -48,3 +48,5 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
     mujoco: *rigid_physics
+    # dart: the same figures as ode to three digits (peak-to-peak 1.2e-3, events within 0.23 ms).
+    dart: *rigid_physics

@@ -50,3 +50,5 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (sliding NRMSE 2.1e-7, events 0.18 ms).
     mujoco: *rigid_physics
+    # dart: the same figures as ode to three digits (sliding NRMSE 2.1e-7, events 0.18 ms).
+    dart: *rigid_physics

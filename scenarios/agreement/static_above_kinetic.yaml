@@ -46,3 +46,5 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (permanent sliding 2.2e-5 m, events 0.18 ms).
     mujoco: *rigid_physics
+    # dart: the same figures as ode to three digits (permanent sliding 2.2e-5 m, events 0.18 ms).
+    dart: *rigid_physics
