@@ -15,3 +15,13 @@ if(TARGET slidelab::render)
   target_link_libraries(render_frame_bench PRIVATE slidelab::render slidelab::engines slidelab::core benchmark::benchmark)
   target_compile_definitions(render_frame_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The engine table of docs/engines.md: every registered engine on every agreement case, one table.
+add_executable(engine_table engine_table.cc)
+target_link_libraries(engine_table PRIVATE slidelab::engines slidelab::core fmt::fmt)
+target_compile_definitions(engine_table PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SLIDELAB_BUILD_TESTS)
+  slidelab_add_test(engine_table_test ${PROJECT_SOURCE_DIR}/tests/bench/engine_table_test.cc)
+  target_compile_definitions(engine_table_test PRIVATE ENGINE_TABLE_BINARY="$<TARGET_FILE:engine_table>")
+  add_dependencies(engine_table_test engine_table)
+endif()
