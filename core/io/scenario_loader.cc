@@ -317,7 +317,7 @@ void ReadRecordExcitation(MappingReader& in, const std::string& base_dir, Excita
       rule << "the value " << samples.values[i] << " times " << to_si << " (units to m/s2) times excitation.scale "
            << record.scale << " is beyond the largest number (overflow) [" << DescribeLocation(in.file(), in.node()["file"])
            << ": " << in.key_path("file") << "]";
-      FailRecordAt(record.path, i < samples.lines.size() ? samples.lines[i] : 0, rule.str());
+      FailRecordAt(record.path, samples.LineOf(i), rule.str());
     }
   }
   excitation->duration = static_cast<double>(count - 1) * samples.dt;

@@ -75,6 +75,7 @@ RecordSamples ParseKnetRecord(std::string_view text, const std::string& path, do
     FailRecordAt(path, frequency_line, message.str());
   }
   record.values.reserve((text.size() - pos) / 8);
+  record.lines.reserve((text.size() - pos) / 8);
   ScanRecordNumbers(text.data() + pos, text.data() + text.size(), kHeaderLines + 1, path, &record.values,
                     static_cast<std::size_t>(-1), &record.lines);
   if (record.values.empty()) FailRecordAt(path, 0, "the record holds no acceleration values");

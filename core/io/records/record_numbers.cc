@@ -43,7 +43,7 @@ const char* ScanRecordNumbers(const char* first, const char* last, std::size_t l
     if (out->size() >= limit) return first;
     if (c == '+') ++first;
     double value = 0.0;
-    auto [end, error] = std::from_chars(first, last, value);
+    auto [end, error] = RecordFromChars(first, last, &value);
     if (error != std::errc() || end == first) FailRecordAt(path, line, "not a number: " + Excerpt(first, last));
     if (!std::isfinite(value)) FailRecordAt(path, line, "not a finite number: " + Excerpt(first, last));
     out->push_back(value);
@@ -63,7 +63,7 @@ const char* ScanOneNumber(const char* first, const char* last, std::size_t line,
   while (first < last && (*first == ' ' || *first == '\t')) ++first;
   const char* start = first;
   if (first < last && *first == '+') ++first;
-  auto [end, error] = std::from_chars(first, last, *value);
+  auto [end, error] = RecordFromChars(first, last, value);
   if (error != std::errc() || end == first) FailRecordAt(path, line, "not a number: " + Excerpt(start, last));
   if (!std::isfinite(*value)) FailRecordAt(path, line, "not a finite number: " + Excerpt(start, last));
   return end;

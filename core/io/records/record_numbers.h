@@ -2,12 +2,20 @@
 // The number scanner the record readers share: from_chars over text in memory (no iostreams), numbers
 // separated by blanks or commas or running into each other as fixed-width Fortran fields do.
 
+#include <charconv>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace slidelab {
+
+// std::from_chars for a double at `first` (no leading '+'), with the common case done inline first:
+// up to 19 digits with an optional point and exponent whose value is m x 10^k with m <= 2^53 and
+// |k| <= 22, where one multiplication or division of two exact doubles rounds correctly (Clinger's
+// fast path), so the result is the same double from_chars gives; anything else goes to from_chars.
+inline std::from_chars_result RecordFromChars(const char* first, const char* last, double* value);
 
 // Throws InputError "path:line: rule" (no line when `line` is 0).
 [[noreturn]] void FailRecordAt(const std::string& path, std::size_t line, const std::string& rule);
@@ -54,5 +62,51 @@ void ForEachRecordLine(std::string_view text, Visit visit) {
 // names the time column in messages.
 double UniformTimeStep(const std::vector<double>& times, const std::vector<std::size_t>& lines, double given_dt,
                        const std::string& path, const std::string& column);
+
+namespace record_numbers_detail {
+
+inline constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+inline bool IsDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
+
+// The fast path of RecordFromChars: the position after the number, or nullptr when it is not one
+// the path takes (from_chars then decides).
+inline const char* ExactDecimal(const char* p, const char* last, double* value) {
+  const bool negative = p < last && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0;
+  int exponent = 0;
+  for (; p < last && IsDigit(*p); ++p, ++digits) mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  if (p < last && *p == '.') {
+    for (++p; p < last && IsDigit(*p); ++p, ++digits, --exponent) mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  }
+  if (digits == 0 || digits > 19) return nullptr;  // 19 digits cannot overflow 64 bits
+  if (p < last && (*p == 'e' || *p == 'E')) {
+    const char* e = p + 1;
+    const bool negative_exponent = e < last && *e == '-';
+    if (e < last && (*e == '-' || *e == '+')) ++e;
+    const char* const exponent_start = e;
+    int written = 0;
+    for (; e < last && IsDigit(*e) && written < 1000; ++e) written = written * 10 + (*e - '0');
+    if (e == exponent_start || (e < last && IsDigit(*e))) return nullptr;
+    exponent += negative_exponent ? -written : written;
+    p = e;
+  }
+  if (mantissa > (std::uint64_t{1} << 53) || exponent < -22 || exponent > 22) return nullptr;
+  const double exact = static_cast<double>(mantissa);
+  const double magnitude = exponent < 0 ? exact / kExactPowersOfTen[-exponent] : exact * kExactPowersOfTen[exponent];
+  *value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+}  // namespace record_numbers_detail
+
+// Inline, as the readers call it once a value.
+inline std::from_chars_result RecordFromChars(const char* first, const char* last, double* value) {
+  if (const char* end = record_numbers_detail::ExactDecimal(first, last, value)) return {end, std::errc()};
+  return std::from_chars(first, last, *value);
+}
 
 }  // namespace slidelab

@@ -60,11 +60,62 @@ const char* RecordFormatName(RecordFormat format) {
   return "unknown";
 }
 
-RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, double given_dt) {
-  RequireDt(given_dt, path, "a column record needs excitation.dt > 0 (the file has no time step)");
+std::size_t RecordSamples::LineOf(std::size_t i) const {
+  if (i < lines.size()) return lines[i];
+  if (i >= values.size() || line_runs.empty()) return 0;
+  // The last run starting at or before value i.
+  const auto after = std::upper_bound(line_runs.begin(), line_runs.end(), i,
+                                      [](std::size_t value, const RecordLineRun& run) { return value < run.first_value; });
+  if (after == line_runs.begin()) return 0;
+  const RecordLineRun& run = *(after - 1);
+  return run.line + (i - run.first_value);
+}
+
+namespace {
+
+bool IsLineBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// The column format in one pass over the text: blanks, one number (a leading '+' allowed), blanks,
+// the line's end. Returns false at the first line it does not take as it is (not a number, not
+// finite, more than one number); the checked reader below then names that line and its rule, so
+// the two accept exactly the same files and give the same values (the same RecordFromChars on
+// the same characters).
+bool ScanColumnValues(std::string_view text, RecordSamples* record) {
+  const char* position = text.data();
+  const char* const end = position + text.size();
+  std::size_t line = 1;
+  bool in_run = false;  // the previous line held a value
+  while (position < end) {
+    while (position < end && IsLineBlank(*position)) ++position;
+    if (position == end) break;
+    if (*position == '\n') {
+      ++position;
+      ++line;
+      in_run = false;
+      continue;
+    }
+    if (*position == '+') ++position;
+    double value = 0.0;
+    const auto [after, error] = RecordFromChars(position, end, &value);
+    if (error != std::errc() || after == position || !std::isfinite(value)) return false;
+    position = after;
+    while (position < end && IsLineBlank(*position)) ++position;
+    if (position < end && *position != '\n') return false;
+    if (!in_run) record->line_runs.push_back({record->values.size(), line});
+    in_run = true;
+    record->values.push_back(value);
+    if (position < end) {
+      ++position;
+      ++line;
+    }
+  }
+  return true;
+}
+
+// The column format line by line, each line checked whole: what names a bad line.
+RecordSamples ParseColumnChecked(std::string_view text, const std::string& path, double given_dt) {
   RecordSamples record;
   record.dt = given_dt;
-  record.values.reserve(text.size() / 10);
   // One number per line, read whole: "0.01 0.02", "1.0.0" or "1-2" would otherwise read as two
   // samples and shift the rest of the record.
   ForEachRecordLine(text, [&](const char* first, const char* last, std::size_t line) {
@@ -76,6 +127,17 @@ RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, 
     record.values.push_back(value);
     record.lines.push_back(line);
   });
+  return record;
+}
+
+}  // namespace
+
+RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, double given_dt) {
+  RequireDt(given_dt, path, "a column record needs excitation.dt > 0 (the file has no time step)");
+  RecordSamples record;
+  record.dt = given_dt;
+  record.values.reserve(text.size() / 10);
+  if (!ScanColumnValues(text, &record)) record = ParseColumnChecked(text, path, given_dt);
   RequireSamples(record, path);
   return record;
 }
@@ -139,6 +201,7 @@ RecordSamples ParseAt2Record(std::string_view text, const std::string& path, dou
   RecordSamples record;
   record.dt = dt;
   record.values.reserve(static_cast<std::size_t>(npts));
+  record.lines.reserve(static_cast<std::size_t>(npts));
   ScanRecordNumbers(text.data() + pos, text.data() + text.size(), 5, path, &record.values, static_cast<std::size_t>(-1),
                     &record.lines);
   if (static_cast<double>(record.values.size()) != npts) {
@@ -208,7 +271,16 @@ RecordSamples ParseCsvRecord(std::string_view text, const std::string& path, dou
 }
 
 RecordSamples ReadRecord(const std::string& path, RecordFormat format, double given_dt) {
-  const std::string text = ReadTextFile(path, "record");
+  // Each thread reads its records into one buffer, so a batch of many files costs no fresh pages;
+  // one larger than 64 MB is let go after it is parsed rather than held for the thread's life.
+  thread_local TextFileBuffer buffer;
+  struct Trim {
+    TextFileBuffer* buffer;
+    ~Trim() {
+      if (buffer->capacity > (std::size_t{64} << 20)) *buffer = TextFileBuffer{};
+    }
+  } trim{&buffer};
+  const std::string_view text = ReadTextFileInto(path, "record", &buffer);
   switch (format) {
     case RecordFormat::kColumn: return ParseColumnRecord(text, path, given_dt);
     case RecordFormat::kAt2: return ParseAt2Record(text, path, given_dt);

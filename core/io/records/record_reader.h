@@ -13,11 +13,23 @@
 
 namespace slidelab {
 
+// Values one a line on consecutive lines: values[first_value + k] is on file line `line` + k.
+struct RecordLineRun {
+  std::size_t first_value = 0;
+  std::size_t line = 0;
+};
+
 struct RecordSamples {
   std::vector<double> values;  // in the file's units, one per sample, from t = 0
   double dt = 0.0;             // s
   std::optional<RecordUnits> units;  // set when the file states its units (K-NET, COSMOS)
-  std::vector<std::size_t> lines;    // the file line of each value, for a rule checked after reading
+  // Where each value is in the file, for a rule checked after reading: `lines`, the line of each
+  // value, or (one value a line, the column format) `line_runs`, one entry per run of lines without
+  // a blank between them. Read it with LineOf.
+  std::vector<std::size_t> lines;
+  std::vector<RecordLineRun> line_runs;
+  // The file line of values[i]; 0 when not known.
+  std::size_t LineOf(std::size_t i) const;
 };
 
 // `given_dt` is the scenario's dt (0 = not given). A column record needs it; an AT2's header dt wins

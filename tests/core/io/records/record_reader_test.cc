@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "core/base/error.h"
@@ -88,6 +90,57 @@ TEST(TimeSeriesRecord, RefusesOtherShapesAnUnevenStepAndADisagreeingDt) {
   EXPECT_EQ(ErrorOf([] { ParseTimeSeriesRecord("0 1\n0.01 1\n0.02 1\n", "r.txt", 0.02); }),
             "r.txt: excitation.dt (0.02) disagrees with the time column's step (0.01); leave dt out or make them equal");
   EXPECT_EQ(ErrorOf([] { ParseTimeSeriesRecord("0.02 1\n0.01 1\n0 1\n", "r.txt", 0.0); }), "r.txt:3: the time column must increase");
+}
+
+// The column reader takes the text in one pass; what it keeps of each value's line (runs of lines
+// between blank ones) must name the same line a line-by-line count does.
+TEST(ColumnRecord, NamesEachValuesLineAcrossBlankAndCrlfLines) {
+  const RecordSamples record = ParseColumnRecord("  0.1 \r\n\n\t-2E-3\t\n+0.5\n\n \r\n\n7\n8", "r.txt", 0.01);
+  EXPECT_EQ(record.values, (std::vector<double>{0.1, -2e-3, 0.5, 7.0, 8.0}));
+  const std::size_t lines[] = {1, 3, 4, 8, 9};
+  for (std::size_t i = 0; i < record.values.size(); ++i) EXPECT_EQ(record.LineOf(i), lines[i]) << i;
+  EXPECT_EQ(record.LineOf(5), 0u);  // no such value
+}
+
+// Every value of a generated record (printed as SLAMMER's and the bench's files are, and with
+// other spellings) is the double strtod reads from its line: both round correctly, so any
+// difference is a reader's fault.
+TEST(ColumnRecord, ReadsEveryValueAsStrtodDoes) {
+  std::string text;
+  std::vector<std::string> printed;
+  char buffer[40];
+  for (int i = 0; i < 5000; ++i) {
+    const double value = std::sin(0.37 * i) * std::pow(10.0, (i % 13) - 6);
+    const char* format = i % 4 == 0 ? "%.6E" : i % 4 == 1 ? "%.9f" : i % 4 == 2 ? "%.17g" : "%g";
+    std::snprintf(buffer, sizeof buffer, format, value);
+    printed.push_back(buffer);
+    text += (i % 7 == 0 ? "  " : "") + printed.back() + (i % 5 == 0 ? "\r\n" : "\n");
+  }
+  const RecordSamples record = ParseColumnRecord(text, "r.txt", 0.01);
+  ASSERT_EQ(record.values.size(), printed.size());
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    EXPECT_EQ(record.values[i], std::strtod(printed[i].c_str(), nullptr)) << printed[i];
+    EXPECT_EQ(record.LineOf(i), i + 1);
+  }
+}
+
+// One thread reads its records into one buffer: a short file after a long one must give only its
+// own values (not the long one's tail), and an empty one none.
+TEST(ColumnRecord, FilesReadOneAfterTheOtherKeepTheirOwnBytes) {
+  const std::string dir = ::testing::TempDir();
+  const std::string long_path = dir + "/column_long.txt", short_path = dir + "/column_short.txt",
+                    empty_path = dir + "/column_empty.txt";
+  {
+    std::ofstream long_file(long_path, std::ios::binary);
+    for (int i = 0; i < 100000; ++i) long_file << "0.25\n";
+    std::ofstream(short_path, std::ios::binary) << "1.5\n-2";
+    std::ofstream(empty_path, std::ios::binary) << "";
+  }
+  EXPECT_EQ(ReadRecord(long_path, RecordFormat::kColumn, 0.01).values.size(), 100000u);
+  EXPECT_EQ(ReadRecord(short_path, RecordFormat::kColumn, 0.01).values, (std::vector<double>{1.5, -2.0}));
+  EXPECT_EQ(ErrorOf([&] { ReadRecord(empty_path, RecordFormat::kColumn, 0.01); }),
+            empty_path + ": the record holds no acceleration values");
+  EXPECT_EQ(ReadRecord(long_path, RecordFormat::kColumn, 0.01).values.back(), 0.25);
 }
 
 TEST(ColumnRecord, AMissingFileIsNamed) {
