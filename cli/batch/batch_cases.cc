@@ -43,7 +43,7 @@ LoadedRecord LoadRecord(const RecordSource& source) {
     loaded.acceleration = std::move(samples.values);
     loaded.dt = samples.dt;
   }
-  loaded.intensity = ComputeIntensity(loaded.acceleration, loaded.dt);
+  loaded.intensity = ComputeIntensity(loaded.acceleration, loaded.dt, kResultsIntensity);
   return loaded;
 }
 

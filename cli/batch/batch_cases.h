@@ -46,6 +46,12 @@ class OnceCache {
     });
     return *entry;
   }
+  // Lets go of what was made for `key`, once nothing will ask for it again (a batch of thousands of
+  // records then holds only those in use, and their memory serves the next ones).
+  void Forget(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.erase(key);
+  }
 
  private:
   std::mutex mutex_;
@@ -57,8 +63,11 @@ struct LoadedRecord {
   std::vector<double> acceleration;  // m/s^2
   double dt = 0.0;                   // s
   RecordUnits units = RecordUnits::kG;  // what the file's values were read as (the row's, or the file's)
-  RecordIntensity intensity;         // of `acceleration`
+  RecordIntensity intensity;         // of `acceleration`: the kResultsIntensity measures
 };
+
+// The measures results.csv has columns for (pga_g, pgv_m_s, arias_m_s, d5_95_s): pgd is not one.
+inline constexpr IntensitySelection kResultsIntensity{.pgv = true, .pgd = false, .arias = true, .d5_95 = true};
 
 struct BatchContext {
   std::string base_text;    // the base scenario's YAML

@@ -4,8 +4,11 @@
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
+#include <vector>
 
 #include "cli/batch/batch_cases.h"
 #include "cli/batch/batch_manifest.h"
@@ -92,6 +95,17 @@ int RunBatch(const BatchOptions& options) {
     }
   }
   chunk_begin.push_back(todo.size());
+  // The cases left of each record: the last one to finish lets its samples go.
+  std::unordered_map<std::string, std::size_t> record_group;
+  std::vector<std::size_t> group_of(todo.size());
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    group_of[i] = record_group.emplace(todo[i]->record.cache_key(), record_group.size()).first->second;
+  }
+  std::vector<std::string> group_key(record_group.size());
+  for (const auto& [key, group] : record_group) group_key[group] = key;
+  std::unique_ptr<std::atomic<std::size_t>[]> cases_left(new std::atomic<std::size_t>[group_key.size()]);
+  for (std::size_t group = 0; group < group_key.size(); ++group) cases_left[group] = 0;
+  for (std::size_t group : group_of) ++cases_left[group];
   std::atomic<std::size_t> next_chunk{0};
   std::atomic<std::size_t> ok{0}, skipped{0}, failed{0}, runtime_bad{0};
   std::mutex error_mutex;
@@ -122,7 +136,10 @@ int RunBatch(const BatchOptions& options) {
     };
     auto work = [&] {
       for (std::size_t chunk = next_chunk++; chunk + 1 < chunk_begin.size(); chunk = next_chunk++) {
-        for (std::size_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) run_case(*todo[i]);
+        for (std::size_t i = chunk_begin[chunk]; i < chunk_begin[chunk + 1]; ++i) {
+          run_case(*todo[i]);
+          if (--cases_left[group_of[i]] == 0) context.records.Forget(group_key[group_of[i]]);
+        }
       }
     };
     std::vector<std::thread> pool;

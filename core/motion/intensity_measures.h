@@ -14,7 +14,17 @@ struct RecordIntensity {
   double d5_95 = 0.0;      // s, significant duration: time from 5 % to 95 % of the Arias intensity
 };
 
-// `acceleration` in m/s^2 at t = i dt (dt > 0 s). An empty or all-zero record gives zeros.
-RecordIntensity ComputeIntensity(std::span<const double> acceleration, double dt);
+// Which measures to compute (pga always: it costs nothing): a caller that needs fewer skips the
+// others' work (pgd's roots, d5_95's second pass). The ones left out stay 0.
+struct IntensitySelection {
+  bool pgv = true;
+  bool pgd = true;
+  bool arias = true;
+  bool d5_95 = true;
+};
+
+// `acceleration` in m/s^2 at t = i dt (dt > 0 s). An empty or all-zero record gives zeros. The
+// measures selected are the same numbers, to the last bit, whatever else is selected.
+RecordIntensity ComputeIntensity(std::span<const double> acceleration, double dt, IntensitySelection which = {});
 
 }  // namespace slidelab

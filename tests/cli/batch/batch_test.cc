@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli/batch/batch_cases.h"
 #include "cli/batch/batch_manifest.h"
 #include "core/base/error.h"
 #include "core/base/text_split.h"
@@ -101,6 +102,57 @@ TEST_F(Batch, SharedRecordsThroughEveryNativeEngine) {
       }
     }
   }
+}
+
+// The batch reads a record once for all its cases and lets it go after the last one: a value is
+// made once however many ask, kept until forgotten, and made again if asked for after that.
+TEST(BatchRecordCache, MakesOnceKeepsUntilForgottenThenMakesAgain) {
+  cli::OnceCache<int> cache;
+  int made = 0;
+  auto make = [&] { return ++made; };
+  EXPECT_EQ(*cache.Get("a", make).value, 1);
+  EXPECT_EQ(*cache.Get("a", make).value, 1);
+  EXPECT_EQ(*cache.Get("b", make).value, 2);
+  EXPECT_EQ(made, 2);
+  cache.Forget("a");
+  EXPECT_EQ(*cache.Get("b", make).value, 2);  // the others stay
+  EXPECT_EQ(*cache.Get("a", make).value, 3);
+  EXPECT_EQ(made, 3);
+}
+
+// One record used by 40 cases (three runs of 16 handed to threads), interleaved in the manifest with
+// another record's, on two threads: every case of a record sees the same record (its intensity
+// columns equal a batch of that case alone), whichever thread read it and whenever it was let go.
+TEST_F(Batch, ARecordOfManyCasesIsTheSameForEachOfThem) {
+  const std::string pet = Record("CapeMendocino1992_PET-000");
+  const std::string lgp = Record("LomaPrieta1989_LGP-000");
+  std::string manifest = "id,record,dt,ky_g\n";
+  for (int i = 0; i < 40; ++i) {
+    manifest += "p" + std::to_string(i) + "," + pet + ",0.02," + std::to_string(0.05 + 0.005 * i) + "\n";
+    if (i % 10 == 0) manifest += "l" + std::to_string(i) + "," + lgp + ",0.005,0.1\n";
+  }
+  for (int i = 40; i < 48; ++i) manifest += "p" + std::to_string(i) + "," + pet + ",0.02,0.1\n";
+  const auto run = RunSlidelab("batch " + Write("manifest.csv", manifest) + " --out " + (dir_ / "out").string() +
+                               " --threads 2 --no-progress");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto alone = RunSlidelab("batch " + Write("alone.csv", "id,record,dt,ky_g\np," + pet + ",0.02,0.1\n") +
+                                 " --out " + (dir_ / "alone").string() + " --no-progress");
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  const Row reference = ReadResults(dir_ / "alone" / "results.csv").at(0);
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 52u);
+  int pet_rows = 0;
+  for (const Row& row : rows) {
+    EXPECT_EQ(row["status"], "ok") << row["message"];
+    if (row["id"][0] != 'p') continue;
+    ++pet_rows;
+    // The same text for the same record: the values are the same doubles.
+    for (const char* column : {"pga_g", "pgv_m_s", "arias_m_s", "d5_95_s"}) EXPECT_EQ(row[column], reference[column]) << column;
+    if (row["ky_g"] == reference["ky_g"]) {
+      EXPECT_EQ(row["permanent_sliding_m"], reference["permanent_sliding_m"]) << row["id"];
+    }
+  }
+  EXPECT_EQ(pet_rows, 48);
 }
 
 TEST_F(Batch, TheRowsYieldReplacesABaseGivenByItsYieldAcceleration) {

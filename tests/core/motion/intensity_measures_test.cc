@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -80,6 +82,73 @@ TEST(IntensityMeasures, EmptyAndQuietRecords) {
   const RecordIntensity quiet = ComputeIntensity(std::vector<double>(10, 0.0), 0.01);
   EXPECT_EQ(quiet.pga, 0.0);
   EXPECT_EQ(quiet.d5_95, 0.0);
+}
+
+// The significant duration as it was computed before the selection existed: the running int a^2 dt
+// kept in an array, each time found by lower_bound in it, then bisected inside its interval.
+double ArrayD5To95(const std::vector<double>& a, double dt) {
+  std::vector<double> cumulative(a.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    cumulative[i + 1] = cumulative[i] + dt * (a[i] * a[i] + a[i] * a[i + 1] + a[i + 1] * a[i + 1]) / 3.0;
+  }
+  const double total = cumulative.back();
+  if (!(total > 0.0)) return 0.0;
+  auto time_of = [&](double target) {
+    const auto above = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+    const std::size_t i = above == cumulative.begin() ? 0 : static_cast<std::size_t>(above - cumulative.begin()) - 1;
+    if (i + 1 >= a.size()) return static_cast<double>(a.size() - 1) * dt;
+    const double slope = (a[i + 1] - a[i]) / dt;
+    const double needed = target - cumulative[i];
+    double low = 0.0, high = dt;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (low + high);
+      const double square = mid * (a[i] * a[i] + a[i] * slope * mid + slope * slope * mid * mid / 3.0);
+      (square < needed ? low : high) = mid;
+    }
+    return static_cast<double>(i) * dt + 0.5 * (low + high);
+  };
+  return time_of(0.95 * total) - time_of(0.05 * total);
+}
+
+// Noisy records under an envelope, with runs of exact zeros (a quiet start and end), from a fixed
+// linear congruential sequence.
+std::vector<double> NoisyRecord(std::uint64_t seed, std::size_t count) {
+  std::vector<double> a(count, 0.0);
+  std::uint64_t state = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+  for (std::size_t i = count / 10; i < count - count / 10; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double unit = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    const double envelope = std::sin(std::numbers::pi * static_cast<double>(i) / static_cast<double>(count));
+    a[i] = 6.0 * envelope * unit;
+  }
+  return a;
+}
+
+// The batch asks for fewer measures (results.csv has no pgd column): each one it gets must be the
+// number the full computation gives, to the last bit, and d5_95 the one the array-and-lower_bound
+// computation gave before the second pass replaced it.
+TEST(IntensityMeasures, ASelectionGivesTheFullComputationsNumbersExactly) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::vector<double> a = NoisyRecord(seed, 500 + 397 * seed);
+    const double dt = seed % 2 ? 0.01 : 0.005;
+    const RecordIntensity full = ComputeIntensity(a, dt);
+    EXPECT_EQ(full.d5_95, ArrayD5To95(a, dt)) << seed;
+    EXPECT_GT(full.d5_95, 0.0);
+    const RecordIntensity results = ComputeIntensity(a, dt, {.pgv = true, .pgd = false, .arias = true, .d5_95 = true});
+    EXPECT_EQ(results.pga, full.pga) << seed;
+    EXPECT_EQ(results.pgv, full.pgv) << seed;
+    EXPECT_EQ(results.arias, full.arias) << seed;
+    EXPECT_EQ(results.d5_95, full.d5_95) << seed;
+    EXPECT_EQ(results.pgd, 0.0);  // not asked for
+    const RecordIntensity only_pgd = ComputeIntensity(a, dt, {.pgv = false, .pgd = true, .arias = false, .d5_95 = false});
+    EXPECT_EQ(only_pgd.pgd, full.pgd) << seed;
+    EXPECT_EQ(only_pgd.pgv, 0.0);
+    const RecordIntensity only_d = ComputeIntensity(a, dt, {.pgv = false, .pgd = false, .arias = false, .d5_95 = true});
+    EXPECT_EQ(only_d.d5_95, full.d5_95) << seed;
+  }
+  // Both thresholds inside one interval (a single step of motion) and a record of one sample.
+  EXPECT_EQ(ComputeIntensity(std::vector<double>{0.0, 3.0, 0.0}, 0.01).d5_95, ArrayD5To95({0.0, 3.0, 0.0}, 0.01));
+  EXPECT_EQ(ComputeIntensity(std::vector<double>{2.0}, 0.01).d5_95, 0.0);
 }
 
 }  // namespace
