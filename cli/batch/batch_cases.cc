@@ -201,9 +201,20 @@ CaseOutcome RunCase(const BatchCase& batch_case, BatchContext* context) {
       }
       excitation.duration = static_cast<double>(record.acceleration.size() - 1) * record.dt;
       excitation.tail = batch_case.tail;
-      // ky/kmax for the flexible formulations, from the fixed-base response.
+      // ky/kmax for the flexible formulations, from the fixed-base response. kmax is the fixed-base
+      // body's, whatever scheme slides it: a modal body's comes from its one mode's closed form as
+      // for the kernels' rows (scheme slammer rows paid the engines' equivalent motion, about 20 ms a
+      // 9,000-sample record against the summary's 0.2 ms), any other body's from that motion.
       if (scenario->body.kind != BodyKind::kRigid && formulation && *formulation != Formulation::kRigid) {
-        SetKmax(batch_case, factor, context, &row, [&] { return PeakEquivalentAcceleration(*scenario) / std::abs(factor); });
+        Scenario exact_base = *loaded;
+        exact_base.simulation.scheme = IntegrationScheme::kExact;
+        if (std::optional<ModalSlidingParameters> mode = ModalKernelParameters(exact_base, Formulation::kDecoupled)) {
+          mode->tail = batch_case.tail;
+          SetKmax(batch_case, factor, context, &row,
+                  [&] { return PeakModalEquivalentAcceleration(record.acceleration, record.dt, *mode); });
+        } else {
+          SetKmax(batch_case, factor, context, &row, [&] { return PeakEquivalentAcceleration(*scenario) / std::abs(factor); });
+        }
       }
       try {
         const Engine& engine = EngineRegistry::Global().Get(batch_case.engine);

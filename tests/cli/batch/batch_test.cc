@@ -14,6 +14,8 @@
 #include "cli/batch/batch_manifest.h"
 #include "core/base/error.h"
 #include "core/base/text_split.h"
+#include "core/io/scenario_loader.h"
+#include "core/kernels/kmax.h"
 #include "tests/support/run_command.h"
 #include "tests/support/slammer_reference.h"
 #include "tests/support/test_scenarios.h"
@@ -328,6 +330,31 @@ TEST_F(Batch, TheSlammerKernelsAreTheirEnginesThroughTheBatch) {
     EXPECT_EQ(row["ky_kmax"], fast["ky_kmax"]) << row["id"];
     EXPECT_EQ(row["message"].find("still sliding") == std::string::npos,
               fast["message"].find("still sliding") == std::string::npos) << row["id"];
+  }
+}
+
+// A scheme slammer row's kmax is the fixed-base body's, which the scheme does not change: the batch
+// takes a modal body's from its mode's closed form (as for the exact kernels' rows); it must be the
+// engines' equivalent motion's peak (core/kernels/kmax.h), computed here on the same scenario.
+TEST_F(Batch, ASlammerRowsKmaxIsTheFixedBaseBodysPeak) {
+  const std::string record = Record("Northridge1994_RRS-228");
+  const std::string manifest = Write("manifest.csv", "id,record,dt,engine,tail\n"
+      "d," + record + ",0.01,decoupled,2\nc," + record + ",0.01,coupled,0\n");
+  const std::string base = Write("slope.yaml", SlammerBase("slammer"));
+  ASSERT_EQ(RunSlidelab("batch " + manifest + " --scenario " + base + " --out " + (dir_ / "k").string()).exit_code, 0);
+  std::map<std::string, double> ky_kmax;
+  for (const Row& row : ReadResults(dir_ / "k" / "results.csv")) ky_kmax[row["id"]] = row.number("ky_kmax");
+  for (const auto& [id, tail] : {std::pair{"d", "2"}, std::pair{"c", "0"}}) {
+    const Scenario scenario = LoadScenarioFromText(
+        "name: slope\nbody: {kind: modal, height: 20, shear_wave_velocity: 200, damping: {ratio: 0.25}}\n"
+        "interface: {condition: free, sliding: downslope-only, yield_acceleration_g: 0.1}\n"
+        "excitation: {kind: record, format: column, units: g, dt: 0.01, tail: " + std::string(tail) + ", file: " + record +
+            "}\nsimulation: {output_dt: 0.01, scheme: slammer}\n",
+        "slope.yaml", ".", BuiltinScenarioSections());
+    const double expected = 0.1 * kStandardGravity / PeakEquivalentAcceleration(scenario);
+    // The closed form equals the engines' motion within 1e-10 relative (modal_kmax_test.cc); the
+    // cell is printed to 9 digits (5e-9 relative).
+    EXPECT_NEAR(ky_kmax.at(id), expected, 1e-8 * expected) << id;
   }
 }
 
