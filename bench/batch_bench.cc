@@ -4,6 +4,7 @@
 //   build/bench/batch_bench --benchmark_filter=Kernel   (newmark and the one-mode kernels)
 //   build/bench/batch_bench --benchmark_filter=Batch
 //   build/bench/batch_bench --benchmark_filter=SlammerCase   (scheme slammer: summary against engine)
+//   build/bench/batch_bench --benchmark_filter=Bundle   (a set the size of SLAMMER's 2,133 records)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -252,6 +253,114 @@ void BM_SlammerCase(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SlammerCase)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+
+// A stand-in for SLAMMER's bundle of 2,133 records (18.65 M samples, about 226 MB of text), which
+// we do not have: 2,133 generated column files (PGA 0.3 g, in g as "%.5E", about 12 bytes a value),
+// dt 0.005, 0.01 and 0.02 s in turn, of 2,000 to 15,488 samples (spread evenly by a stride through
+// the range; the last record takes what makes the total 18,650,000). Written once.
+constexpr int kBundleRecords = 2133;
+constexpr std::size_t kBundleSamples = 18'650'000;
+
+std::size_t BundleRecordSize(int r) {
+  if (r + 1 < kBundleRecords) return 2000 + static_cast<std::size_t>(r) * 7919 % 13489;
+  std::size_t others = 0;
+  for (int k = 0; k + 1 < kBundleRecords; ++k) others += BundleRecordSize(k);
+  return kBundleSamples - others;
+}
+
+double BundleRecordDt(int r) { return r % 3 == 0 ? 0.005 : r % 3 == 1 ? 0.01 : 0.02; }
+
+fs::path WriteBundle() {
+  const fs::path dir = BenchDir() / "bundle";
+  const fs::path done = dir / "complete";
+  if (fs::exists(done)) return dir;
+  fs::create_directories(dir);
+  std::string text;
+  char buffer[32];
+  for (int r = 0; r < kBundleRecords; ++r) {
+    const std::vector<double> a = Motion(5000 + r, BundleRecordSize(r), BundleRecordDt(r));
+    text.clear();
+    for (double value : a) {
+      const int n = std::snprintf(buffer, sizeof buffer, "%.5E\n", value / kStandardGravity);
+      text.append(buffer, n);
+    }
+    std::ofstream(dir / ("b" + std::to_string(r) + ".txt"), std::ios::binary) << text;
+  }
+  std::ofstream(done) << "2133 records\n";
+  return dir;
+}
+
+// The manifest: one row a record, ky 0.1 g, `engine`.
+std::string WriteBundleManifest(const std::string& engine) {
+  const fs::path dir = WriteBundle();
+  std::string manifest = "id,record,dt,ky_g,engine\n";
+  for (int r = 0; r < kBundleRecords; ++r) {
+    char dt[16];
+    std::snprintf(dt, sizeof dt, "%g", BundleRecordDt(r));
+    manifest += "b" + std::to_string(r) + ",bundle/b" + std::to_string(r) + ".txt," + dt + ",0.1," + engine + "\n";
+  }
+  const std::string path = (BenchDir() / ("manifest-bundle-" + engine + ".csv")).string();
+  std::ofstream(path) << manifest;
+  return path;
+}
+
+// SLAMMER's flexible analyses' slope (H 20 m, Vs 300 m/s, T = 0.27 s, 25 % damping), downslope-only,
+// its steps (scheme: slammer); the rows' ky_g sets the yield.
+std::string WriteSlammerSlopeScenario() {
+  const std::string path = (BenchDir() / "slammer_slope.yaml").string();
+  std::ofstream(path) << "name: slammer_slope\n"
+                         "body: {kind: modal, height: 20, shear_wave_velocity: 300, damping: {ratio: 0.25}}\n"
+                         "interface: {condition: free, sliding: downslope-only, yield_acceleration_g: 0.1}\n"
+                         "excitation: {kind: pulse, amplitude: 0.0, length: 1.0}\n"
+                         "simulation: {output_dt: 0.01, scheme: slammer}\n";
+  return path;
+}
+
+// Args: analysis (0: newmark on the built-in rigid block, 1: decoupled, 2: coupled, both with
+// scheme: slammer on SLAMMER's slope), threads. Wall time (real) and the process's CPU time.
+void BM_Bundle(benchmark::State& state) {
+  static const char* const kEngines[] = {"newmark", "decoupled", "coupled"};
+  cli::BatchOptions options;
+  options.manifest = WriteBundleManifest(kEngines[state.range(0)]);
+  options.out = (BenchDir() / "out-bundle").string();
+  if (state.range(0) != 0) options.scenario = WriteSlammerSlopeScenario();
+  options.threads = static_cast<unsigned>(state.range(1));
+  options.progress = false;
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove_all(options.out);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(cli::RunBatch(options));
+  }
+  state.counters["cases"] = kBundleRecords;
+}
+BENCHMARK(BM_Bundle)
+    ->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})->Args({2, 1})->Args({2, 2})
+    ->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime()->MeasureProcessCPUTime();
+
+// Parsing the bundle's files alone, one after the other on one thread (reading included): the
+// column reader on files of a batch's size, MB/s of text. Also writes the bundle's manifests and
+// slope, for timing `slidelab batch` on them (README.md, bench/paired_timing.py).
+void BM_ParseBundle(benchmark::State& state) {
+  const fs::path dir = WriteBundle();
+  for (const char* engine : {"newmark", "decoupled", "coupled"}) WriteBundleManifest(engine);
+  WriteSlammerSlopeScenario();
+  std::vector<std::pair<std::string, double>> files;
+  std::int64_t bytes = 0;
+  for (int r = 0; r < kBundleRecords; ++r) {
+    files.emplace_back((dir / ("b" + std::to_string(r) + ".txt")).string(), BundleRecordDt(r));
+    bytes += static_cast<std::int64_t>(fs::file_size(files.back().first));
+  }
+  std::size_t values = 0;
+  for (auto _ : state) {
+    values = 0;
+    for (const auto& [path, dt] : files) values += ReadRecord(path, RecordFormat::kColumn, dt).values.size();
+    benchmark::DoNotOptimize(values);
+  }
+  state.SetBytesProcessed(bytes * state.iterations());
+  state.counters["values"] = static_cast<double>(values);
+}
+BENCHMARK(BM_ParseBundle)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK(BM_Batch)->Args({2000, 1})->Args({20, 3})->Args({200, 3})->Args({2000, 3})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
