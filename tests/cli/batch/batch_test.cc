@@ -10,9 +10,12 @@
 #include <set>
 #include <sstream>
 
+#include "cli/batch/batch_cases.h"
 #include "cli/batch/batch_manifest.h"
 #include "core/base/error.h"
 #include "core/base/text_split.h"
+#include "core/io/scenario_loader.h"
+#include "core/kernels/kmax.h"
 #include "tests/support/run_command.h"
 #include "tests/support/slammer_reference.h"
 #include "tests/support/test_scenarios.h"
@@ -101,6 +104,57 @@ TEST_F(Batch, SharedRecordsThroughEveryNativeEngine) {
       }
     }
   }
+}
+
+// The batch reads a record once for all its cases and lets it go after the last one: a value is
+// made once however many ask, kept until forgotten, and made again if asked for after that.
+TEST(BatchRecordCache, MakesOnceKeepsUntilForgottenThenMakesAgain) {
+  cli::OnceCache<int> cache;
+  int made = 0;
+  auto make = [&] { return ++made; };
+  EXPECT_EQ(*cache.Get("a", make).value, 1);
+  EXPECT_EQ(*cache.Get("a", make).value, 1);
+  EXPECT_EQ(*cache.Get("b", make).value, 2);
+  EXPECT_EQ(made, 2);
+  cache.Forget("a");
+  EXPECT_EQ(*cache.Get("b", make).value, 2);  // the others stay
+  EXPECT_EQ(*cache.Get("a", make).value, 3);
+  EXPECT_EQ(made, 3);
+}
+
+// One record used by 40 cases (three runs of 16 handed to threads), interleaved in the manifest with
+// another record's, on two threads: every case of a record sees the same record (its intensity
+// columns equal a batch of that case alone), whichever thread read it and whenever it was let go.
+TEST_F(Batch, ARecordOfManyCasesIsTheSameForEachOfThem) {
+  const std::string pet = Record("CapeMendocino1992_PET-000");
+  const std::string lgp = Record("LomaPrieta1989_LGP-000");
+  std::string manifest = "id,record,dt,ky_g\n";
+  for (int i = 0; i < 40; ++i) {
+    manifest += "p" + std::to_string(i) + "," + pet + ",0.02," + std::to_string(0.05 + 0.005 * i) + "\n";
+    if (i % 10 == 0) manifest += "l" + std::to_string(i) + "," + lgp + ",0.005,0.1\n";
+  }
+  for (int i = 40; i < 48; ++i) manifest += "p" + std::to_string(i) + "," + pet + ",0.02,0.1\n";
+  const auto run = RunSlidelab("batch " + Write("manifest.csv", manifest) + " --out " + (dir_ / "out").string() +
+                               " --threads 2 --no-progress");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto alone = RunSlidelab("batch " + Write("alone.csv", "id,record,dt,ky_g\np," + pet + ",0.02,0.1\n") +
+                                 " --out " + (dir_ / "alone").string() + " --no-progress");
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  const Row reference = ReadResults(dir_ / "alone" / "results.csv").at(0);
+  const std::vector<Row> rows = ReadResults(dir_ / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 52u);
+  int pet_rows = 0;
+  for (const Row& row : rows) {
+    EXPECT_EQ(row["status"], "ok") << row["message"];
+    if (row["id"][0] != 'p') continue;
+    ++pet_rows;
+    // The same text for the same record: the values are the same doubles.
+    for (const char* column : {"pga_g", "pgv_m_s", "arias_m_s", "d5_95_s"}) EXPECT_EQ(row[column], reference[column]) << column;
+    if (row["ky_g"] == reference["ky_g"]) {
+      EXPECT_EQ(row["permanent_sliding_m"], reference["permanent_sliding_m"]) << row["id"];
+    }
+  }
+  EXPECT_EQ(pet_rows, 48);
 }
 
 TEST_F(Batch, TheRowsYieldReplacesABaseGivenByItsYieldAcceleration) {
@@ -276,6 +330,31 @@ TEST_F(Batch, TheSlammerKernelsAreTheirEnginesThroughTheBatch) {
     EXPECT_EQ(row["ky_kmax"], fast["ky_kmax"]) << row["id"];
     EXPECT_EQ(row["message"].find("still sliding") == std::string::npos,
               fast["message"].find("still sliding") == std::string::npos) << row["id"];
+  }
+}
+
+// A scheme slammer row's kmax is the fixed-base body's, which the scheme does not change: the batch
+// takes a modal body's from its mode's closed form (as for the exact kernels' rows); it must be the
+// engines' equivalent motion's peak (core/kernels/kmax.h), computed here on the same scenario.
+TEST_F(Batch, ASlammerRowsKmaxIsTheFixedBaseBodysPeak) {
+  const std::string record = Record("Northridge1994_RRS-228");
+  const std::string manifest = Write("manifest.csv", "id,record,dt,engine,tail\n"
+      "d," + record + ",0.01,decoupled,2\nc," + record + ",0.01,coupled,0\n");
+  const std::string base = Write("slope.yaml", SlammerBase("slammer"));
+  ASSERT_EQ(RunSlidelab("batch " + manifest + " --scenario " + base + " --out " + (dir_ / "k").string()).exit_code, 0);
+  std::map<std::string, double> ky_kmax;
+  for (const Row& row : ReadResults(dir_ / "k" / "results.csv")) ky_kmax[row["id"]] = row.number("ky_kmax");
+  for (const auto& [id, tail] : {std::pair{"d", "2"}, std::pair{"c", "0"}}) {
+    const Scenario scenario = LoadScenarioFromText(
+        "name: slope\nbody: {kind: modal, height: 20, shear_wave_velocity: 200, damping: {ratio: 0.25}}\n"
+        "interface: {condition: free, sliding: downslope-only, yield_acceleration_g: 0.1}\n"
+        "excitation: {kind: record, format: column, units: g, dt: 0.01, tail: " + std::string(tail) + ", file: " + record +
+            "}\nsimulation: {output_dt: 0.01, scheme: slammer}\n",
+        "slope.yaml", ".", BuiltinScenarioSections());
+    const double expected = 0.1 * kStandardGravity / PeakEquivalentAcceleration(scenario);
+    // The closed form equals the engines' motion within 1e-10 relative (modal_kmax_test.cc); the
+    // cell is printed to 9 digits (5e-9 relative).
+    EXPECT_NEAR(ky_kmax.at(id), expected, 1e-8 * expected) << id;
   }
 }
 
