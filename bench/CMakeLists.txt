@@ -15,3 +15,7 @@ if(TARGET slidelab::render)
   target_link_libraries(render_frame_bench PRIVATE slidelab::render slidelab::engines slidelab::core benchmark::benchmark)
   target_compile_definitions(render_frame_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+add_executable(calibration_bench calibration_bench.cc bench_main.cc)
+target_link_libraries(calibration_bench PRIVATE slidelab_cli_lib benchmark::benchmark)
+target_compile_definitions(calibration_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@ set(sources
   run/run_command.cc
   inspect/check_command.cc inspect/engines_command.cc inspect/modes_command.cc inspect/modes_report.cc
   compare/compare_command.cc compare/compare_plots.cc compare/compare_report.cc compare/compare_run.cc
-  validate/validate_calibration.cc validate/validate_command.cc validate/validation_report.cc
+  validate/validate_calibration.cc validate/validate_command.cc validate/validation_report.cc validate/profile_plot.cc
   synth_lab/synth_lab_command.cc
   batch/batch_cases.cc batch/batch_command.cc batch/batch_manifest.cc
   batch/batch_results.cc batch/batch_runner.cc

@@ -18,6 +18,7 @@ struct CalibrationRequest {
   std::string engine = "coupled";   // --fit-engine
   std::string channels;             // --fit-channels; empty: every measured response channel
   double max_lag = 0.5;             // s, set by the command: the lag search used for realignment
+  double noise_factor = 2.0;        // --noise-factor: a channel is explained within this times its noise
 };
 void AddCalibrationOptions(CLI::App* command, CalibrationRequest* request);
 
@@ -26,6 +27,7 @@ struct CalibrationSetup {
   std::vector<CalibrationTarget> targets;
   std::string engine;
   double max_lag = 0.5;  // s
+  double noise_factor = 2.0;
 };
 // Throws InputError for unknown paths, bad bounds, an unknown engine or a channel no recording has.
 CalibrationSetup PrepareCalibration(const CalibrationRequest& request, const std::vector<std::string>& scenario_files,
@@ -36,7 +38,12 @@ struct CalibrationOutput {
   nlohmann::ordered_json json;
   std::string markdown;
   std::vector<std::pair<std::string, std::string>> scenario_files;  // file name in DIR, text
+  std::vector<std::pair<std::string, std::string>> data_files;      // REC.fit.csv in DIR, text
   std::vector<Scenario> calibrated;                                 // per recording
+  std::string verdict, verdict_reason;                              // "converged" or why not
+  std::vector<CalibrationParameter> parameters;                     // for the profile plot
+  std::vector<ParameterProfile> profiles;
+  double cost_min = 0.0;
 };
 CalibrationOutput RunCalibration(CalibrationSetup setup);
 

@@ -10,12 +10,14 @@
 #include "cli/common/engine_settings_check.h"
 #include "cli/common/output_name.h"
 #include "cli/common/overlay_plot.h"
+#include "cli/validate/profile_plot.h"
 #include "cli/validate/validation_report.h"
 #include "cli/validate/validate_calibration.h"
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/lab/lab_processing.h"
 #include "core/lab/lab_recording.h"
+#include "core/lab/response_lag.h"
 #include "core/io/records/record_reader.h"
 #include "core/io/scenario_loader.h"
 #include "engines/api/engine_registry.h"
@@ -75,17 +77,19 @@ struct Input {
   std::vector<std::string> scenario_files;
   std::vector<LabRecording> recordings;
   std::vector<ProcessedRecording> processed;
+  std::vector<ResponseLag> lags;  // per recording, measured where the model is not in question
 };
 
 EngineComparison RunOne(const Engine& engine, const Scenario& driven, const ProcessedRecording& processed,
-                        const ValidationReport& report, bool progress, std::vector<OverlayChannel>* overlay,
+                        const ResponseLag& lag, const ValidationReport& report, bool progress, std::vector<OverlayChannel>* overlay,
                         int* exit_code) {
   EngineComparison out;
   out.engine = engine.name();
   try {
     const Result result = RunWithProgress(engine, std::make_shared<const Scenario>(driven), progress);
     out.wall_time_s = result.wall_time_s;
-    out.comparison = CompareRun(result, processed.channels, processed.recording->dt, report.max_lag, report.sliding_window);
+    out.comparison = CompareRun(result, processed.channels, processed.recording->dt, report.max_lag, report.sliding_window,
+                                &lag);
     for (const auto& channel : processed.channels) {
       if (channel.name == "table_acc") continue;
       overlay->push_back({channel.name, channel.values,
@@ -135,6 +139,7 @@ int Validate(const ValidateOptions& options) {
   for (const auto& scenario : input.scenarios) checked.push_back(&scenario);
   CheckEngineSettings(checked, engines);
   for (const auto& rec : input.recordings) input.processed.push_back(ProcessRecording(rec, report.processing));
+  for (const auto& processed : input.processed) input.lags.push_back(StickIntervalLag(processed, options.max_lag));
   std::optional<CalibrationSetup> calibration;
   if (!options.calibration.parameters.empty()) {
     CalibrationRequest request = options.calibration;
@@ -161,6 +166,7 @@ int Validate(const ValidateOptions& options) {
   for (std::size_t i = 0; i < input.recordings.size(); ++i) {
     RecordingValidation r;
     r.processed = &input.processed[i];
+    r.lag = input.lags[i];
     r.scenario_file = input.scenario_files[i];
     r.scenario_name = input.scenarios[i].name;
     const Scenario driven = DriveWithRecording(input.scenarios[i], input.processed[i]);
@@ -168,7 +174,7 @@ int Validate(const ValidateOptions& options) {
       std::vector<OverlayChannel> overlay;
       EngineComparison e;
       try {
-        e = RunOne(registry.Get(name), driven, input.processed[i], report, options.progress, &overlay, &exit_code);
+        e = RunOne(registry.Get(name), driven, input.processed[i], input.lags[i], report, options.progress, &overlay, &exit_code);
       } catch (const UnsupportedError& error) {  // not compiled in
         e.engine = name;
         e.skipped_reason = error.what();
@@ -182,17 +188,31 @@ int Validate(const ValidateOptions& options) {
   }
 
   std::vector<std::pair<std::string, std::string>> files;  // path, content
+  std::string calibration_verdict;  // empty: converged (or no calibration)
   if (calibration) {
     const CalibrationOutput fit = RunCalibration(*calibration);
     report.calibration = fit.json;
     report.calibration_markdown = fit.markdown;
     for (const auto& [name, text] : fit.scenario_files) files.emplace_back((fs::path(options.out) / name).string(), text);
+    for (const auto& [name, text] : fit.data_files) files.emplace_back((fs::path(options.out) / (prefix + name)).string(), text);
+    calibration_verdict = fit.verdict == "converged" ? "" : fit.verdict + ": " + fit.verdict_reason;
+    if (plot && !fit.profiles.empty()) {
+      const std::string path = (fs::path(options.out) / (prefix + "calibration.profiles.png")).string();
+      report.calibration["profile_plot"] = prefix + "calibration.profiles.png";
+      report.calibration_markdown += "\n![profiles](" + prefix + "calibration.profiles.png)\n";
+      plots.emplace_back(path, [fit, path] {
+        PlotProfiles("calibration profiles (the others re-fitted at each point)", fit.parameters, fit.profiles, fit.cost_min,
+                     path);
+      });
+    } else {
+      report.calibration["profile_plot"] = nullptr;
+    }
     // The fit engine again, on each recording, with the calibrated scenario.
     const Engine& engine = registry.Get(calibration->engine);
     for (std::size_t i = 0; i < input.recordings.size(); ++i) {
       std::vector<OverlayChannel> overlay;
       EngineComparison e = RunOne(engine, DriveWithRecording(fit.calibrated[i], input.processed[i]), input.processed[i],
-                                  report, options.progress, &overlay, &exit_code);
+                                  input.lags[i], report, options.progress, &overlay, &exit_code);
       e.calibrated = true;
       add_plot(&e, report.recordings[i], std::move(overlay));
       report.recordings[i].engines.push_back(std::move(e));
@@ -230,6 +250,7 @@ int Validate(const ValidateOptions& options) {
   WriteFileAtomically(md_path, markdown);
   std::cerr << "wrote " << json_path << " and " << md_path << "\n";
   std::cout << markdown;
+  if (!calibration_verdict.empty()) throw CheckFailed("calibration: " + calibration_verdict);
   if (!failures.empty()) {
     throw CheckFailed("--max-nrmse " + std::to_string(options.max_nrmse) + " exceeded: " + failures);
   }

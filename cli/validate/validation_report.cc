@@ -16,7 +16,8 @@ Json ChannelJson(const ChannelMetrics& m) {
           {"peak_measured", m.peak_measured}, {"peak_computed", m.peak_computed},
           {"peak_error", m.peak_error}, {"peak_error_rel", m.peak_error_rel},
           {"correlation", m.correlation}, {"lag_s", m.lag_s},
-          {"correlation_at_lag", m.correlation_at_lag}};
+          {"correlation_at_lag", m.correlation_at_lag}, {"lag_method", m.lag_method},
+          {"lag_correlation_s", m.lag_correlation_s}};
 }
 
 Json EngineJson(const EngineComparison& e) {
@@ -85,6 +86,9 @@ Json ValidationJson(const ValidationReport& report) {
     Json steps = Json::array();
     for (const auto& s : r.processed->steps) steps.push_back({{"channel", s.channel}, {"step", s.step}, {"detail", s.detail}});
     jr["processing"] = steps;
+    jr["response_lag"] = {{"found", r.lag.found}, {"lag_s", r.lag.found ? Json(r.lag.lag_s) : Json(nullptr)},
+                          {"method", r.lag.method}, {"window", r.lag.window}, {"rows", r.lag.rows},
+                          {"seconds", r.lag.seconds}};
     Json engines = Json::array();
     for (const auto& e : r.engines) engines.push_back(EngineJson(e));
     jr["engines"] = engines;
@@ -110,6 +114,9 @@ std::string ValidationMarkdown(const ValidationReport& report) {
                       1.0 / rec.dt, rec.time.front(), rec.time.back() - rec.time.front(), r.scenario_file);
     md += "Processing, in order:\n\n";
     for (const auto& s : r.processed->steps) md += fmt::format("- {}: {}: {}\n", s.channel, s.step, s.detail);
+    md += r.lag.found ? fmt::format("\nResponse lag {:+.2f} ms, found by {}: {}.\n", 1e3 * r.lag.lag_s, r.lag.method, r.lag.window)
+                      : fmt::format("\nResponse lag: {}; each channel's lag is its correlation with the run (it absorbs the "
+                                    "model's error).\n", r.lag.method);
     md += "\n| engine | channel | NRMSE | peak measured | peak computed | peak error | correlation | lag (ms) | corr. at lag |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& e : r.engines) {

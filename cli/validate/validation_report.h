@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/lab/lab_processing.h"
+#include "core/lab/response_lag.h"
 #include "core/lab/validation_metrics.h"
 
 namespace slidelab::cli {
@@ -27,6 +28,7 @@ struct RecordingValidation {
   const ProcessedRecording* processed = nullptr;
   std::string scenario_file;
   std::string scenario_name;
+  ResponseLag lag;  // the responses' delay against table_acc, where the model is not in question
   std::vector<EngineComparison> engines;
 };
 

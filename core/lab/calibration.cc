@@ -3,13 +3,20 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numeric>
+#include <random>
 #include <sstream>
+#include <thread>
 
 #include "core/base/error.h"
 #include "core/base/text_split.h"
 #include "core/io/scenario_json.h"
+#include "core/lab/calibration_profile.h"
+#include "core/lab/response_lag.h"
+#include "core/lab/space_filling.h"
 #include "core/lab/validation_metrics.h"
 
 namespace slidelab {
@@ -72,8 +79,9 @@ std::vector<CalibrationParameter> ParseCalibrationParameters(const std::string& 
       p.lower = ParseNumber(bounds.substr(0, colon), item);
       p.upper = ParseNumber(bounds.substr(colon + 1), item);
     } else if (p.initial != 0.0) {
-      p.lower = std::min(p.initial / 10.0, p.initial * 10.0);
-      p.upper = std::max(p.initial / 10.0, p.initial * 10.0);
+      // +-50 %: a box the global stage can cover with a few dozen runs (give wider bounds for a worse guess).
+      p.lower = std::min(p.initial * 0.5, p.initial * 1.5);
+      p.upper = std::max(p.initial * 0.5, p.initial * 1.5);
     } else {
       throw InputError("--calibrate " + p.path + ": its value is 0, so give bounds: " + p.path + "=LOW:HIGH");
     }
@@ -136,8 +144,64 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
   return true;
 }
 
+namespace {
+
+// fn(0) ... fn(count - 1) on up to `threads` threads (0: every core); each call is independent.
+void ParallelFor(int count, unsigned threads, const std::function<void(int)>& fn) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max(count, 1)));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < count; i = next++) fn(i);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& thread : pool) thread.join();
+}
+
+// Per target and fitted channel, the RMS change of the fitted model's channel when its drive gets a
+// fresh white noise of the table channel's level (two seeded draws): the part of the residual a
+// perfect model still has, because the measured drive carries the table accelerometer's noise.
+std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<CalibrationTarget>& targets,
+                                                    const std::vector<CalibrationParameter>& parameters,
+                                                    const std::vector<double>& values, const std::vector<double>& lags,
+                                                    const RunEngine& run, std::uint32_t seed) {
+  std::vector<std::vector<double>> out;
+  std::mt19937 random(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  constexpr int kDraws = 2;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const CalibrationTarget& target = targets[t];
+    const ProcessedRecording& processed = *target.processed;
+    const double dt = processed.recording->dt;
+    const int window = static_cast<int>(std::lround(0.5 / dt));
+    const double sigma = EstimateWhiteNoise(processed.recording->channel("table_acc").values, window);
+    const Scenario scenario = ScenarioWithValues(target, parameters, values);
+    const Result clean = run(DriveWithRecording(scenario, processed));
+    std::vector<double> sum2(target.channels.size(), 0.0);
+    std::size_t rows = processed.recording->time.size();
+    for (int draw = 0; draw < kDraws; ++draw) {
+      ProcessedRecording noisy = processed;
+      for (double& a : noisy.table_acc) a += sigma * unit(random);
+      const Result shaken = run(DriveWithRecording(scenario, noisy));
+      for (std::size_t c = 0; c < target.channels.size(); ++c) {
+        const auto a = ChannelOnRecordingTimes(clean, target.channels[c], dt, rows, lags[t]);
+        const auto b = ChannelOnRecordingTimes(shaken, target.channels[c], dt, rows, lags[t]);
+        for (std::size_t i = 0; i < rows; ++i) sum2[c] += (a[i] - b[i]) * (a[i] - b[i]);
+      }
+    }
+    std::vector<double> rms;
+    for (double v : sum2) rms.push_back(std::sqrt(v / static_cast<double>(kDraws * rows)));
+    out.push_back(rms);
+  }
+  return out;
+}
+
+}  // namespace
+
 CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const std::vector<CalibrationParameter>& parameters,
-                            const RunEngine& run, const LmOptions& options) {
+                            const RunEngine& run, const CalibrationOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   // The unknowns: the parameters, then one lag per recording.
   const auto n = static_cast<Eigen::Index>(parameters.size());
@@ -160,12 +224,18 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     problem.upper[j] = targets[t].max_lag;
     problem.scale[j] = targets[t].processed->recording->dt;
     start[j] = std::clamp(targets[t].lag, -targets[t].max_lag, targets[t].max_lag);
+    if (targets[t].lag_model_free) {
+      problem.lower[j] = std::max(problem.lower[j], start[j] - kStickLagRefinement);
+      problem.upper[j] = std::min(problem.upper[j], start[j] + kStickLagRefinement);
+    }
   }
   auto split = [n](const Eigen::VectorXd& x, std::vector<double>* values, std::vector<double>* lags) {
     values->assign(x.data(), x.data() + n);
     lags->assign(x.data() + n, x.data() + x.size());
   };
+  std::atomic<int> evaluations{0};
   problem.residuals = [&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+    ++evaluations;
     std::vector<double> values, lags;
     split(x, &values, &lags);
     return CalibrationResiduals(targets, parameters, values, lags, run, r);
@@ -177,13 +247,167 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
   if (!CalibrationResiduals(targets, parameters, values, lags, run, &r, &result.nrmse_before)) {
     throw InputError("calibration: the scenario cannot be run with its own values");
   }
-  result.fit = MinimizeRobustLeastSquares(problem, start, options);
+  const double start_cost = r.squaredNorm();
+
+  // Global stage: a Latin hypercube over the parameters' bounds, the lags held at their estimates
+  // (found where the model is not in question, so a poor trial does not pull them).
+  const int points = options.design_points > 0 ? options.design_points : std::max<int>(16, 8 * static_cast<int>(n));
+  const auto design = LatinHypercube(points, static_cast<int>(n), options.seed);
+  std::vector<Eigen::VectorXd> trials(points, start);
+  std::vector<double> costs(points, INFINITY);
+  for (int i = 0; i < points; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) trials[i][j] = problem.lower[j] + design[i][j] * (problem.upper[j] - problem.lower[j]);
+  }
+  ParallelFor(points, options.threads, [&](int i) {
+    Eigen::VectorXd ri;
+    if (problem.residuals(trials[i], &ri)) costs[i] = ri.squaredNorm();
+  });
+  result.design_points = points;
+  result.design_admissible = static_cast<int>(std::count_if(costs.begin(), costs.end(), [](double c) { return std::isfinite(c); }));
+  trials.push_back(start);
+  costs.push_back(start_cost);
+  std::vector<int> order(trials.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return costs[a] < costs[b]; });
+  std::vector<Eigen::VectorXd> starts;
+  for (int i : order) {
+    if (!std::isfinite(costs[i]) || static_cast<int>(starts.size()) >= std::max(1, options.polish_starts)) break;
+    starts.push_back(trials[i]);
+  }
+
+  // Local polish: LM from each, the lags fitted with the parameters; the lowest cost wins.
+  std::vector<LmResult> fits(starts.size());
+  ParallelFor(static_cast<int>(starts.size()), options.threads,
+              [&](int i) { fits[i] = MinimizeRobustLeastSquares(problem, starts[i], options.lm); });
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    result.polish_starts.emplace_back(starts[i].data(), starts[i].data() + n);
+    result.polish_costs.push_back(fits[i].cost_final);
+    if (fits[i].cost_final < fits[best].cost_final) best = i;
+  }
+  result.fit = fits[best];
+  result.fit.cost_initial = start_cost;  // "before": at the scenario's values
   split(result.fit.p, &result.fitted, &result.lags);
   const std::vector<double> errors(result.fit.standard_error.data(), result.fit.standard_error.data() + m);
   result.standard_error.assign(errors.begin(), errors.begin() + n);
   result.lag_standard_error.assign(errors.begin() + n, errors.end());
   CalibrationResiduals(targets, parameters, result.fitted, result.lags, run, &r, &result.nrmse_after);
   for (const auto& target : targets) result.calibrated.push_back(ScenarioWithValues(target, parameters, result.fitted));
+
+  // Does the fit explain the data to the noise level? Each channel's residual RMS against its noise.
+  result.explains_data = true;
+  std::vector<std::vector<double>> drive_noise;
+  try {
+    drive_noise = DriveNoiseResponse(targets, parameters, result.fitted, result.lags, run, options.seed);
+  } catch (const std::exception&) {
+    drive_noise.assign(targets.size(), std::vector<double>());
+  }
+  std::size_t offset = 0;  // into r, the residuals at the fit: per target, per channel, per row
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    std::vector<ChannelFit> fits_t;
+    for (std::size_t c = 0; c < targets[t].channels.size(); ++c) {
+      const LabChannel& channel = *targets[t].processed->find(targets[t].channels[c]);
+      double sum2 = 0.0;
+      for (double v : channel.values) sum2 += v * v;
+      ChannelFit f;
+      f.noise = EstimateWhiteNoise(channel.values, static_cast<int>(std::lround(0.5 / targets[t].processed->recording->dt)));
+      f.drive_noise = c < drive_noise[t].size() ? drive_noise[t][c] : INFINITY;
+      f.expected = std::hypot(f.noise, f.drive_noise);
+      const std::size_t rows = channel.values.size();
+      f.residual_rms = result.nrmse_after[t][c] * std::sqrt(sum2 / static_cast<double>(rows));
+      // The residual's robust RMS (1.4826 MAD about zero): the few samples at a stick-slip jump, where a
+      // timing within a sample gives a residual of the jump's size, do not decide it.
+      std::vector<double> magnitude(rows);
+      for (std::size_t i = 0; i < rows; ++i) magnitude[i] = std::abs(r[static_cast<Eigen::Index>(offset + i)]) * std::sqrt(sum2);
+      offset += rows;
+      std::nth_element(magnitude.begin(), magnitude.begin() + static_cast<long>(rows / 2), magnitude.end());
+      f.residual_robust_rms = 1.4826 * magnitude[rows / 2];
+      f.explained = f.residual_robust_rms <= options.noise_factor * f.expected;
+      result.explains_data = result.explains_data && f.explained;
+      fits_t.push_back(f);
+    }
+    result.channel_fit.push_back(fits_t);
+  }
+
+  // Correlations of the parameters, from the covariance at the fit.
+  const Eigen::MatrixXd& cov = result.fit.covariance;
+  result.correlation = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = std::sqrt(cov(i, i) * cov(j, j));
+      result.correlation(i, j) = d > 0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double tolerance = 1e-6 * (problem.upper[j] - problem.lower[j]);
+    result.on_bound.push_back(result.fitted[j] <= problem.lower[j] + tolerance || result.fitted[j] >= problem.upper[j] - tolerance);
+  }
+
+  // Profiles: the 95 % interval of one parameter where the cost rises by 3.84 s^2 (chi-square, one
+  // degree of freedom), s^2 the residual variance at the fit over (rows - unknowns).
+  if (options.profile) {
+    const double dof = std::max<double>(1.0, static_cast<double>(r.size() - m));
+    const double threshold = 3.84 * result.fit.cost_final / dof;
+    LmOptions profile_options = options.lm;
+    profile_options.max_iterations = 8;  // warm-started next to the previous point: a few steps do
+    profile_options.cost_tolerance = 1e-5;
+    std::vector<ProfileSide> sides(2 * n);
+    ParallelFor(static_cast<int>(2 * n), options.threads, [&](int i) {
+      const Eigen::Index k = i / 2;
+      const double first = std::max(2.0 * result.standard_error[k], 1e-3 * problem.scale[k]);
+      sides[i] = ProfileOneSide(problem, result.fit.p, result.fit.cost_final, k, i % 2 ? 1 : -1, first, threshold,
+                                profile_options);
+    });
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const ProfileSide& down = sides[2 * k];
+      const ProfileSide& up = sides[2 * k + 1];
+      ParameterProfile profile;
+      profile.threshold = threshold;
+      for (std::size_t i = down.values.size(); i-- > 0;) {
+        profile.values.push_back(down.values[i]);
+        profile.costs.push_back(down.costs[i]);
+      }
+      profile.values.push_back(result.fitted[k]);
+      profile.costs.push_back(result.fit.cost_final);
+      profile.values.insert(profile.values.end(), up.values.begin(), up.values.end());
+      profile.costs.insert(profile.costs.end(), up.costs.begin(), up.costs.end());
+      profile.lower = down.end;
+      profile.upper = up.end;
+      profile.lower_open = down.open;
+      profile.upper_open = up.open;
+      result.profiles.push_back(profile);
+    }
+  }
+
+  // The verdict, the first that applies.
+  std::string unidentified, bounded;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (result.on_bound[k]) {
+      bounded += (bounded.empty() ? "" : ", ") + parameters[k].path;
+    } else if (!result.profiles.empty() && !result.profiles[k].identifiable()) {
+      unidentified += (unidentified.empty() ? "" : ", ") + parameters[k].path;
+    }
+  }
+  if (!unidentified.empty()) {
+    result.verdict = "not identifiable";
+    result.verdict_reason = unidentified + ": the cost's profile stays within its 95 % threshold out to a bound, so "
+                            "these channels do not determine it";
+  } else if (!bounded.empty()) {
+    result.verdict = "on a bound";
+    result.verdict_reason = bounded + ": the fit ends on a bound; widen it (path=LOW:HIGH) or check the model";
+  } else if (!result.fit.converged) {
+    result.verdict = "not converged";
+    result.verdict_reason = "the optimizer stopped because " + result.fit.stop_reason;
+  } else if (!result.explains_data) {
+    result.verdict = "not converged";
+    result.verdict_reason = fmt::format("a channel's robust residual RMS exceeds {:g} times its noise level: the fit does "
+                                        "not explain the data", options.noise_factor);
+  } else {
+    result.verdict = "converged";
+    result.verdict_reason = fmt::format("the optimizer's test passed ({}) and every channel's robust residual RMS is within {:g} "
+                                        "times its noise level", result.fit.stop_reason, options.noise_factor);
+  }
+  result.evaluations = evaluations;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

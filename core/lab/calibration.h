@@ -1,10 +1,12 @@
 #pragma once
 // Calibration of numeric scenario values against lab recordings (docs/lab-data.md): each value is a
 // scenario key path set the way --set sets it (the scenario file is reloaded with overrides, so every
-// loader rule still applies), the model is driven by each recording's processed table motion, and a
-// bounded robust Levenberg-Marquardt (levenberg_marquardt.h) fits the chosen channels of all
-// recordings together, sharing the parameters.
+// loader rule still applies), the model is driven by each recording's processed table motion; a
+// global stage (a Latin hypercube over the bounds, the lags held at their model-free estimates) picks
+// the best few starts, and a bounded robust Levenberg-Marquardt (levenberg_marquardt.h) polishes each,
+// the lags fitted with the parameters, over the chosen channels of all recordings together.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,7 +29,8 @@ struct CalibrationParameter {
 // parameters, because a lag estimated once with the starting values is biased by their error.
 
 // Parses "path[=LOW:HIGH],path..." against the scenario's values (ScenarioToJson). Without bounds a
-// value v != 0 may range over [v/10, 10 v] (sign kept); a zero value needs bounds. Throws InputError
+// value v != 0 may range over v +- 50 % (the global stage searches the whole box); a zero value needs
+// bounds. Throws InputError
 // for a path that is not a number in the scenario, bad bounds, or a start outside them.
 std::vector<CalibrationParameter> ParseCalibrationParameters(const std::string& list, const Scenario& scenario);
 
@@ -41,6 +44,9 @@ struct CalibrationTarget {
   const ProcessedRecording* processed = nullptr;
   std::vector<std::string> channels;  // the measured channels fitted
   double lag = 0.0;      // s, start value of the recording's response lag, fitted with the parameters
+  std::string lag_method;  // how `lag` was found (stick intervals, or the correlation with the run)
+  bool lag_model_free = false;  // found in stick intervals: the fit refines it within kStickLagRefinement
+  std::string lag_window;  // where
   double max_lag = 0.5;  // s, bound of |lag|
 };
 
@@ -57,6 +63,42 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
                           const std::vector<double>& values, const std::vector<double>& lags, const RunEngine& run,
                           Eigen::VectorXd* residuals, std::vector<std::vector<double>>* nrmse = nullptr);
 
+// s: how far the fit may move a lag found in stick intervals (a tenth of a 200 Hz sample; that estimate
+// is good to about 0.1 ms, and a lag free to move further absorbs the model's error again).
+inline constexpr double kStickLagRefinement = 0.5e-3;
+
+struct CalibrationOptions {
+  LmOptions lm;
+  int design_points = 0;      // the global stage's Latin hypercube; 0: 8 per parameter, at least 16
+  int polish_starts = 2;      // the best design points (with the start) polished by LM
+  std::uint32_t seed = 20261218;  // the design's
+  unsigned threads = 0;       // model runs in parallel; 0: every core
+  double noise_factor = 2.0;  // a channel is explained when its residual RMS <= this times its noise level
+  bool profile = true;        // profile every parameter (the confidence intervals)
+};
+
+// A parameter's profile: the cost with the parameter held at each value and the others (and the
+// lags) re-fitted.
+struct ParameterProfile {
+  std::vector<double> values, costs;  // ascending values; costs: sum of NRMSE^2
+  double threshold = 0.0;             // the cost rise that bounds the 95 % interval
+  double lower = 0.0, upper = 0.0;    // the interval; a bound when the profile does not rise that much
+  bool lower_open = false, upper_open = false;  // the profile stays below the threshold down to / up to the bound
+  bool identifiable() const { return !lower_open && !upper_open; }
+};
+
+// Per fitted channel at the fit: the residual's RMS against the noise level a perfect model would
+// leave: the channel's own white noise and the response to the drive's noise (the table
+// accelerometer's noise goes through the model).
+struct ChannelFit {
+  double noise = 0.0;         // SI unit: EstimateWhiteNoise of the measured channel
+  double drive_noise = 0.0;   // SI unit: RMS change of the fitted model's channel under a fresh drive noise
+  double expected = 0.0;      // SI unit: hypot(noise, drive_noise)
+  double residual_rms = 0.0;  // SI unit: rms(computed - measured)
+  double residual_robust_rms = 0.0;  // SI unit: 1.4826 median |computed - measured|
+  bool explained = false;     // residual_robust_rms <= noise_factor * expected
+};
+
 struct CalibrationResult {
   std::vector<double> fitted;
   std::vector<double> standard_error;  // in the parameters' units, from the Jacobian at the solution
@@ -65,9 +107,23 @@ struct CalibrationResult {
   std::vector<std::vector<double>> nrmse_before, nrmse_after;  // per target, per fitted channel
   std::vector<Scenario> calibrated;  // per target, the scenario with the fitted values
   double wall_time_s = 0.0;          // s
+  // The global stage.
+  int design_points = 0, design_admissible = 0;  // points tried, points the scenario accepted
+  std::vector<std::vector<double>> polish_starts;  // the parameters each LM started from
+  std::vector<double> polish_costs;                // their final costs (sum of NRMSE^2)
+  int evaluations = 0;                             // model runs in all (each a run per recording)
+  // The verdict.
+  std::vector<std::vector<ChannelFit>> channel_fit;  // per target, per fitted channel
+  std::vector<ParameterProfile> profiles;            // per parameter (empty without options.profile)
+  Eigen::MatrixXd correlation;                       // of the parameters, from the covariance at the fit
+  std::vector<bool> on_bound;                        // per parameter: within 1e-6 of the range of a bound
+  bool explains_data = false;                        // every channel explained
+  std::string verdict;  // "converged", "not converged", "not identifiable", "on a bound"
+  std::string verdict_reason;
+  bool converged() const { return verdict == "converged"; }
 };
 
 CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const std::vector<CalibrationParameter>& parameters,
-                            const RunEngine& run, const LmOptions& options = {});
+                            const RunEngine& run, const CalibrationOptions& options = {});
 
 }  // namespace slidelab

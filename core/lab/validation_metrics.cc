@@ -78,6 +78,7 @@ ChannelMetrics CompareChannel(const std::string& channel, const std::string& uni
     if (curvature < 0) offset = 0.5 * (left - right) / curvature;
   }
   m.lag_s = (static_cast<double>(best) + offset) * dt;
+  m.lag_correlation_s = m.lag_s;
   m.correlation_at_lag = PearsonCorrelation(Advance(measured, dt, m.lag_s), computed);
   return m;
 }
@@ -116,12 +117,18 @@ std::vector<double> Advance(const std::vector<double>& values, double dt, double
 }
 
 RunComparison CompareRun(const Result& result, const std::vector<LabChannel>& measured, double dt, double max_lag,
-                         double sliding_window) {
+                         double sliding_window, const ResponseLag* lag) {
   RunComparison out;
   for (const LabChannel& channel : measured) {
     if (channel.name == "table_acc") continue;  // the drive itself
     const std::vector<double> computed = ChannelOnRecordingTimes(result, channel.name, dt, channel.values.size());
-    out.channels.push_back(CompareChannel(channel.name, channel.si_unit, channel.values, computed, dt, max_lag));
+    ChannelMetrics m = CompareChannel(channel.name, channel.si_unit, channel.values, computed, dt, max_lag);
+    if (lag && lag->found) {
+      m.lag_s = lag->lag_s;
+      m.lag_method = channel.name == "base_acc" ? "stick intervals" : "stick intervals of base_acc (one logger)";
+      m.correlation_at_lag = PearsonCorrelation(Advance(channel.values, dt, m.lag_s), computed);
+    }
+    out.channels.push_back(m);
     if (channel.name == "sliding_disp") {
       out.has_sliding = true;
       out.sliding = PermanentSlidingError(channel.values, computed, dt, sliding_window);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/lab/lab_recording.h"
+#include "core/lab/response_lag.h"
 #include "core/model/result.h"
 
 namespace slidelab {
@@ -23,6 +24,10 @@ struct ChannelMetrics {
   double correlation = 0.0;     // 1, Pearson's at zero lag
   double lag_s = 0.0;           // s, > 0 when the measured channel is late: measured(t) ~ computed(t - lag)
   double correlation_at_lag = 0.0;  // 1, Pearson's with the measured channel moved back by lag_s
+  // s, the lag maximizing the correlation with the run: it absorbs the model's error, so lag_s is the
+  // recording's stick-interval lag when there is one (lag_method says which).
+  double lag_correlation_s = 0.0;
+  std::string lag_method = "correlation with the run";
 };
 
 // `max_lag` (s) bounds the lag search; the lag is refined between samples by a parabola through the
@@ -62,7 +67,9 @@ struct RunComparison {
 };
 // `measured` are the processed channels on the recording's step `dt`; the run must have each of them
 // (std::out_of_range otherwise). Metrics are on the recording's time base as it is (no realignment).
+// With a found `lag` (StickIntervalLag), each channel's lag_s is it, shared by the recording's channels
+// (one logger), and correlation_at_lag is taken at it.
 RunComparison CompareRun(const Result& result, const std::vector<LabChannel>& measured, double dt, double max_lag,
-                         double sliding_window);
+                         double sliding_window, const ResponseLag* lag = nullptr);
 
 }  // namespace slidelab

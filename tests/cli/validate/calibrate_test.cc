@@ -54,7 +54,7 @@ TEST_F(Calibrate, FreeAndFixedRecordingsTogetherRecoverFrictionAndDamping) {
   // sine is at 1.4 Hz).
   const auto run = RunSlidelab("validate " + Study("free") + " " + Study("fixed") + " --lab " + free_rec + " --lab " + fixed_rec +
                                " --band-pass 0.1,20 --engines coupled --calibrate interface.friction.static,"
-                               "interface.friction.kinetic,body.damping.ratio --out " + out.string());
+                               "interface.friction.kinetic,body.damping.ratio=0.005:0.1 --out " + out.string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream in(out / "validation.json");
@@ -73,6 +73,15 @@ TEST_F(Calibrate, FreeAndFixedRecordingsTogetherRecoverFrictionAndDamping) {
     EXPECT_GT(p["standard_error"].get<double>(), 0.0) << p["path"];
     EXPECT_FALSE(p["poorly_determined"].get<bool>()) << p["path"];
   }
+  EXPECT_EQ(calibration["verdict"], "converged") << calibration["verdict_reason"];
+  // The measured and computed channels on the recording's time base, units in the header.
+  std::ifstream fit(out / "free_lab.fit.csv");
+  std::string comment, header;
+  std::getline(fit, comment);
+  std::getline(fit, header);
+  EXPECT_EQ(header.rfind("time_s,base_acc_measured_m_s2,base_acc_computed_m_s2,", 0), 0u) << header;
+  EXPECT_NE(header.find("sliding_disp_measured_m,sliding_disp_computed_m"), std::string::npos) << header;
+  EXPECT_TRUE(fs::exists(out / "calibration.profiles.png"));
   // The recordings' response lag is fitted too: 12 ms, within one sample (5 ms).
   for (const auto& recording : calibration["recordings"]) EXPECT_NEAR(recording["lag_s"].get<double>(), 0.012, 0.005);
   std::cerr << "calibration: mu_s " << mu_s << ", mu_k " << mu_k << ", damping " << zeta << "; "

@@ -82,6 +82,27 @@ TEST_F(Validate, ReportsTheTwelveMillisecondLagWithinOneSample) {
   EXPECT_NE(run.output.find("SYNTHETIC recording"), std::string::npos);
 }
 
+// Issue 14: against a model whose friction is 10 % off the recording's, the correlation with the run
+// absorbs the model's error into the lag (+22 ms for 12 ms); the stick intervals do not.
+TEST_F(Validate, LagFromStickIntervalsIgnoresAFrictionTenPercentOff) {
+  const std::string rec = testing::WriteSyntheticRecording(testing::ReferenceStudy("free", kTruth), dir_.string(), "free_lab");
+  const fs::path out = dir_ / "out";
+  const auto run = RunSlidelab("validate " + Free() + " --set interface.friction.static=0.324 --set "
+                               "interface.friction.kinetic=0.27 --set excitation.duration=8 --set excitation.tail=1 --lab " +
+                               rec + " --engines coupled --no-plots --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json report = ReadJson(out / "validation.json");
+  const auto& recording = report["recordings"][0];
+  ASSERT_TRUE(recording["response_lag"]["found"].get<bool>()) << recording["response_lag"];
+  EXPECT_EQ(recording["response_lag"]["method"], "stick intervals: base_acc against table_acc while the LVDT is still");
+  for (const auto& channel : recording["engines"][0]["channels"]) {
+    // The issue's tolerance: 2 ms around the 12 ms the responses were delayed.
+    EXPECT_NEAR(channel["lag_s"].get<double>(), 0.012, 0.002) << channel["channel"];
+    EXPECT_NE(channel["lag_method"].get<std::string>().find("stick intervals"), std::string::npos);
+  }
+  EXPECT_NE(run.output.find("found by stick intervals"), std::string::npos) << run.output;
+}
+
 TEST_F(Validate, HelpNamesTheOptions) {
   const auto help = RunSlidelab("validate --help");
   EXPECT_EQ(help.exit_code, 0);

@@ -1,0 +1,63 @@
+// The calibration's cost (issue 14, docs/lab-data.md): mu_s, mu_k and the damping ratio of the study's
+// body fitted with the coupled engine to one synthetic 20 s free recording at 200 Hz (the lag
+// estimated and fitted, the global stage, the LM polish, the profiles and the verdict), starting 20 %
+// above the truth. The target: under 10 s on this 2-core machine. Wall time (the stages run on every
+// core):
+//   build/bench/calibration_bench --benchmark_filter=Calibrate
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/validate/validate_calibration.h"
+#include "core/io/scenario_loader.h"
+#include "core/lab/lab_processing.h"
+#include "core/lab/lab_recording.h"
+#include "core/lab/synthetic_recording.h"
+#include "engines/api/engine_registry.h"
+#include "engines/builtin_engines.h"
+
+namespace slidelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+void BM_CalibrateThreeParametersOnTwentySeconds(benchmark::State& state) {
+  const std::string file = std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml";
+  const std::vector<Override> motion = {{"excitation.duration", "19"}, {"excitation.tail", "1"}};
+  std::vector<Override> truth = motion;
+  truth.push_back({"interface.friction.static", "0.36"});
+  truth.push_back({"interface.friction.kinetic", "0.30"});
+  truth.push_back({"body.damping.ratio", "0.03"});
+  const SyntheticLabOptions options;
+  const Scenario sampled = SyntheticLabTruth(LoadScenario(file, BuiltinScenarioSections(), truth), options);
+  const Result run = EngineRegistry::Global().Get("coupled").Run(sampled);
+  const fs::path dir = fs::temp_directory_path() / "slidelab_calibration_bench";
+  fs::create_directories(dir);
+  const std::string csv = (dir / "free_20s.csv").string();
+  WriteSyntheticRecording(MakeSyntheticRecording(sampled, run, "coupled", options), csv);
+
+  std::vector<Override> start = motion;
+  start.push_back({"interface.friction.static", "0.432"});
+  start.push_back({"interface.friction.kinetic", "0.36"});
+  start.push_back({"body.damping.ratio", "0.036"});
+  const std::vector<Scenario> scenarios = {LoadScenario(file, BuiltinScenarioSections(), start)};
+  const LabRecording recording = ReadLabRecording(csv);
+  const std::vector<ProcessedRecording> processed = {ProcessRecording(recording, ProcessingOptions{})};
+  cli::CalibrationRequest request;
+  request.parameters = "interface.friction.static,interface.friction.kinetic,body.damping.ratio";
+  std::string verdict;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const cli::CalibrationOutput out = cli::RunCalibration(cli::PrepareCalibration(request, {file}, start, scenarios, processed));
+    verdict = out.verdict;
+    evaluations = out.json["evaluations"].get<int>();
+  }
+  state.counters["model_runs"] = evaluations;
+  state.SetLabel(verdict);
+}
+BENCHMARK(BM_CalibrateThreeParametersOnTwentySeconds)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+
+}  // namespace
+}  // namespace slidelab

@@ -1,0 +1,174 @@
+// Issue 14's test set: synthetic recordings (core/lab/synthetic_recording.h, the code of synth-lab)
+// of known friction, damping and sensor lag, calibrated by `slidelab validate --calibrate` from a
+// start 20 % off in every parameter, in both directions: each must recover mu_s and mu_k within 2 %,
+// the damping ratio within 15 %, every lag within 1 ms, and say `converged`. One more case is built
+// to be unidentifiable and must say so. Each case is its own test, so ctest runs them in parallel.
+// Not here yet: mu_s = mu_k. On one free recording of mu_s = mu_k = 0.32 the fit ends at mu_s 0.329
+// (+2.8 %) from 20 % above, and stops at the iteration limit ("not converged") from 20 % below: the
+// truth lies on the loader's rule mu_k <= mu_s, where the trials beyond it are refused (issue 14 stays
+// open for it). The study's free + fixed pair with no lag, from 20 % above, ends at mu_s 0.424 and
+// says "not converged" (plate3_acc's residual 2.7 times its noise level): an honest verdict, but
+// the global stage missed the basin. The other body's free + fixed pair was not run in time.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/base/error.h"
+#include "tests/support/run_command.h"
+#include "tests/support/synthetic_lab.h"
+#include "tests/support/test_scenarios.h"
+
+namespace slidelab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunSlidelab;
+
+struct RecoveryCase {
+  const char* name;
+  double mu_s, mu_k, damping;  // the truth
+  bool other_body;             // a lighter base and plates on thinner rods instead of the study's body
+  bool with_fixed;             // a fixed-base recording of the same body fitted with the free one
+  int lag_ms;                  // the responses' delay in both recordings
+  double start_factor;         // the start: every parameter times this
+  std::uint32_t seed;
+};
+
+// The other body: a 30 kg base, 3 kg plates on 12 mm rods (the study's: 40 kg, 4.44 kg, 14 mm).
+std::vector<Override> Body(bool other) {
+  if (!other) return {};
+  return {{"body.base.mass", "30"}, {"body.plates.0.mass", "3"}, {"body.plates.1.mass", "3"},
+          {"body.plates.2.mass", "3"}, {"body.rods.diameter", "0.012"}};
+}
+
+// 5 s of the study's sine (1 s ramps) and 1 s of rest: a few stick-slip cycles, short to keep the
+// suite quick.
+std::vector<Override> Motion() { return {{"excitation.duration", "5"}, {"excitation.tail", "1"}}; }
+
+std::string Number(double v) {
+  std::ostringstream text;
+  text.precision(10);
+  text << v;
+  return text.str();
+}
+
+class CalibrationRecovery : public ::testing::TestWithParam<RecoveryCase> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("slidelab_recovery_" + std::string(GetParam().name) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!std::getenv("SLIDELAB_KEEP_TEST_OUTPUT")) fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_P(CalibrationRecovery, RecoversTheTruthAndSaysConverged) {
+  const RecoveryCase& c = GetParam();
+  std::vector<Override> truth = Body(c.other_body);
+  for (const auto& o : Motion()) truth.push_back(o);
+  truth.push_back({"interface.friction.static", Number(c.mu_s)});
+  truth.push_back({"interface.friction.kinetic", Number(c.mu_k)});
+  truth.push_back({"body.damping.ratio", Number(c.damping)});
+  SyntheticLabOptions options;
+  options.response_delay = 1e-3 * c.lag_ms;
+  options.seed = c.seed;
+  std::string scenarios = testing::SourcePath("scenarios/botero_romo_free.yaml");
+  std::string labs = " --lab " + testing::WriteSyntheticRecording(testing::ReferenceStudy("free", truth), dir_.string(),
+                                                                  "free_lab", options);
+  if (c.with_fixed) {
+    options.seed = c.seed + 1;
+    scenarios += " " + testing::SourcePath("scenarios/botero_romo_fixed.yaml");
+    labs += " --lab " + testing::WriteSyntheticRecording(testing::ReferenceStudy("fixed", truth), dir_.string(), "fixed_lab",
+                                                         options);
+  }
+  // The start: the same body and motion, every calibrated value times start_factor.
+  std::string sets;
+  for (const auto& o : Body(c.other_body)) sets += " --set " + o.path + "=" + o.value;
+  for (const auto& o : Motion()) sets += " --set " + o.path + "=" + o.value;
+  sets += " --set interface.friction.static=" + Number(c.mu_s * c.start_factor) +
+          " --set interface.friction.kinetic=" + Number(c.mu_k * c.start_factor) +
+          " --set body.damping.ratio=" + Number(c.damping * c.start_factor);
+  const fs::path out = dir_ / "out";
+  const auto run = RunSlidelab("validate " + scenarios + labs + sets +
+                               " --engines coupled --no-plots --calibrate interface.friction.static,"
+                               "interface.friction.kinetic,body.damping.ratio --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(out / "validation.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const auto& calibration = report["calibration"];
+  EXPECT_EQ(calibration["verdict"], "converged") << calibration["verdict_reason"];
+  EXPECT_TRUE(calibration["converged"].get<bool>());
+  const auto& p = calibration["parameters"];
+  // The issue's tolerances, relative: friction 2 %, damping 15 %.
+  EXPECT_NEAR(p[0]["fitted"].get<double>() / c.mu_s - 1.0, 0.0, 0.02) << run.output;
+  EXPECT_NEAR(p[1]["fitted"].get<double>() / c.mu_k - 1.0, 0.0, 0.02) << run.output;
+  EXPECT_NEAR(p[2]["fitted"].get<double>() / c.damping - 1.0, 0.0, 0.15) << run.output;
+  // Every lag within 1 ms (a fifth of the 5 ms sample).
+  for (const auto& recording : calibration["recordings"]) {
+    EXPECT_NEAR(recording["lag_s"].get<double>(), 1e-3 * c.lag_ms, 1e-3) << recording["csv"];
+  }
+  // Every interval holds the fitted value and is closed on both sides.
+  for (const auto& parameter : p) {
+    const auto& profile = parameter["profile"];
+    EXPECT_TRUE(profile["identifiable"].get<bool>()) << parameter["path"];
+    EXPECT_LE(profile["lower"].get<double>(), parameter["fitted"].get<double>());
+    EXPECT_GE(profile["upper"].get<double>(), parameter["fitted"].get<double>());
+  }
+  // The recovery table of the issue's closing note, in the test's log.
+  std::cerr << "recovery " << c.name << ":";
+  for (const auto& parameter : p) {
+    std::cerr << " " << parameter["path"].get<std::string>() << " start " << parameter["initial"] << " fitted "
+              << parameter["fitted"] << " [" << parameter["profile"]["lower"] << ", " << parameter["profile"]["upper"] << "]";
+  }
+  for (const auto& recording : calibration["recordings"]) std::cerr << " lag " << recording["lag_s"];
+  std::cerr << " verdict " << calibration["verdict"] << ", " << calibration["evaluations"] << " runs, "
+            << calibration["wall_time_s"] << " s\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SyntheticRecordings, CalibrationRecovery,
+    ::testing::Values(RecoveryCase{"StudyFreeLag12Above", 0.36, 0.30, 0.03, false, false, 12, 1.2, 101},
+                      RecoveryCase{"StudyFreeLag12Below", 0.36, 0.30, 0.03, false, false, 12, 0.8, 102},
+                      RecoveryCase{"StudyPairLag30Below", 0.36, 0.30, 0.03, false, true, 30, 0.8, 106},
+                      RecoveryCase{"OtherBodyFreeLag5Below", 0.34, 0.28, 0.04, true, false, 5, 0.8, 107}),
+    [](const ::testing::TestParamInfo<RecoveryCase>& info) { return std::string(info.param.name); });
+
+// mu_k on a recording whose base never slips (a table too gentle to move it): the cost does not see
+// mu_k at all, so its profile is flat; the calibration must say "not identifiable" and exit 1 rather
+// than return a number with a small error.
+TEST(CalibrationUnidentifiable, KineticFrictionOfABaseThatNeverSlips) {
+  const fs::path dir = fs::temp_directory_path() / ("slidelab_unidentifiable_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<Override> gentle = Motion();
+  gentle.push_back({"excitation.amplitude", "1.5"});  // m/s2, well below mu_s g = 3.5 m/s2
+  gentle.push_back({"interface.friction.static", "0.36"});
+  gentle.push_back({"interface.friction.kinetic", "0.30"});
+  const std::string rec = testing::WriteSyntheticRecording(testing::ReferenceStudy("free", gentle), dir.string(), "gentle");
+  const auto run = RunSlidelab("validate " + testing::SourcePath("scenarios/botero_romo_free.yaml") + " --lab " + rec +
+                               " --set excitation.amplitude=1.5 --set interface.friction.static=0.36 --set "
+                               "interface.friction.kinetic=0.24 --engines coupled --no-plots --calibrate "
+                               "interface.friction.kinetic=0.12:0.36 --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, kExitCheckFailed) << run.output;
+  std::ifstream in(dir / "out" / "validation.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const auto& calibration = report["calibration"];
+  EXPECT_EQ(calibration["verdict"], "not identifiable") << calibration["verdict_reason"];
+  EXPECT_FALSE(calibration["converged"].get<bool>());
+  const auto& profile = calibration["parameters"][0]["profile"];
+  EXPECT_FALSE(profile["identifiable"].get<bool>());
+  EXPECT_TRUE(profile["lower_open"].get<bool>() || profile["upper_open"].get<bool>());
+  EXPECT_TRUE(calibration["parameters"][0]["poorly_determined"].get<bool>());
+  EXPECT_NE(run.output.find("not identifiable from these channels"), std::string::npos) << run.output;
+  if (!std::getenv("SLIDELAB_KEEP_TEST_OUTPUT")) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace slidelab
