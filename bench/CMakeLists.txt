@@ -55,3 +55,7 @@ if(SLIDELAB_BUILD_TESTS)
   target_compile_definitions(engine_table_test PRIVATE ENGINE_TABLE_BINARY="$<TARGET_FILE:engine_table>")
   add_dependencies(engine_table_test engine_table)
 endif()
+
+add_executable(calibration_bench calibration_bench.cc bench_main.cc)
+target_link_libraries(calibration_bench PRIVATE slidelab_cli_lib benchmark::benchmark)
+target_compile_definitions(calibration_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
