@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "core/solver/hermite_extremum.h"
 
@@ -28,6 +30,58 @@ TEST(HermiteStationaryPoint, GuessesASineCrestWithinAFractionOfTheStep) {
   const HermiteTurn turn = HermiteStationaryPoint(std::sin(a), std::cos(a), std::sin(b), std::cos(b), h);
   EXPECT_NEAR(a + turn.fraction * h, M_PI / 2, 5e-3 * h);
   EXPECT_NEAR(turn.curvature, -1.0, 0.05);  // -sin at the crest
+}
+
+// The bisection as it was written before its fast path (60 plain halvings): the definition the
+// solver's peaks were validated with, kept here as the reference.
+HermiteTurn PlainBisection(double value_a, double rate_a, double value_b, double rate_b, double h) {
+  const double a = 6.0 * (value_a - value_b) + 3.0 * h * (rate_a + rate_b);
+  const double b = 6.0 * (value_b - value_a) - h * (4.0 * rate_a + 2.0 * rate_b);
+  const double c = h * rate_a;
+  double low = 0.0, high = 1.0;
+  const bool rising_at_low = c > 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    const double slope = (a * mid + b) * mid + c;
+    if ((slope > 0.0) == rising_at_low) low = mid;
+    else high = mid;
+  }
+  HermiteTurn turn;
+  turn.fraction = 0.5 * (low + high);
+  turn.curvature = (2.0 * a * turn.fraction + b) / (h * h);
+  return turn;
+}
+
+bool SameBits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+TEST(HermiteStationaryPoint, GivesThePlainBisectionsBitsExactly) {
+  // The fast path must not move a peak by one bit (the outputs are compared byte for byte): over
+  // random steps, turns near either end, near-double roots and nearly linear slopes, fraction and
+  // curvature equal the plain bisection's bit for bit (no tolerance: any difference fails).
+  std::mt19937_64 random(18);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const double scale = std::pow(10.0, 6.0 * unit(random));
+    const double h = std::pow(10.0, -3.0 + 2.0 * unit(random));
+    double value_a = scale * unit(random), value_b = scale * unit(random);
+    double rate_a = scale / h * unit(random), rate_b = scale / h * unit(random);
+    switch (trial % 5) {
+      case 1: rate_a *= 1e-9; break;                                        // turn just after the start
+      case 2: rate_b *= 1e-9; break;                                        // just before the end
+      case 3: value_b = value_a + 0.5 * h * (rate_a + rate_b); break;      // A = 0: a straight slope
+      case 4: value_b = value_a + h * (rate_a + rate_b) / 2 + 1e-12 * scale; break;  // nearly so
+      default: break;
+    }
+    if (!(rate_a * rate_b < 0.0)) rate_b = -rate_b;
+    if (!(rate_a * rate_b < 0.0)) continue;
+    const HermiteTurn fast = HermiteStationaryPoint(value_a, rate_a, value_b, rate_b, h);
+    const HermiteTurn plain = PlainBisection(value_a, rate_a, value_b, rate_b, h);
+    ASSERT_TRUE(SameBits(fast.fraction, plain.fraction)) << "trial " << trial << ": " << fast.fraction << " vs " << plain.fraction;
+    ASSERT_TRUE(SameBits(fast.curvature, plain.curvature)) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 190000);
 }
 
 }  // namespace
