@@ -46,20 +46,20 @@ HermiteTurn HermiteStationaryPoint(double value_a, double rate_a, double value_b
   // evaluations, no chain of unpredictable branches); from the first midpoint where the evaluated
   // sign disagrees (or after the exact halvings) the plain bisection carries on from that bracket.
   const bool rising_at_low = c > 0.0;
-  const std::uint64_t path = static_cast<std::uint64_t>(std::ldexp(RootGuess(a, b, c), kExactHalvings));
+  const std::int64_t path = static_cast<std::int64_t>(std::ldexp(RootGuess(a, b, c), kExactHalvings));
   double low = 0.0, high = 1.0;
   int i = 0;
   double scale = 0.5;  // 2^-(i+1)
   for (; i < kExactHalvings; ++i, scale *= 0.5) {
     // Before halving i the bracket is [L, L + 1] 2^-i with L the path's first i bits.
-    const std::uint64_t left = path >> (kExactHalvings - i);
-    const double mid = static_cast<double>(2 * left + 1) * scale;
-    const bool guess_low = ((path >> (kExactHalvings - i - 1)) & 1u) != 0;
+    const std::int64_t next = path >> (kExactHalvings - i - 1);  // 2 L, or 2 L + 1 where the path goes up
+    const double mid = static_cast<double>(next | 1) * scale;
+    const bool guess_low = (next & 1) != 0;
     const double slope = (a * mid + b) * mid + c;
     if (((slope > 0.0) == rising_at_low) != guess_low) break;
   }
   if (i > 0) {
-    const std::uint64_t left = path >> (kExactHalvings - i);
+    const std::int64_t left = path >> (kExactHalvings - i);
     low = std::ldexp(static_cast<double>(left), -i);
     high = std::ldexp(static_cast<double>(left + 1), -i);
   }

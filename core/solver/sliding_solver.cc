@@ -46,6 +46,7 @@ class Solver {
   };
 
   void Inspect(PhaseState* state, Look* look);
+  void InspectPeakChannel(int channel, double t);
   void InspectPeakChannels(const TableSample& table, bool stick, Look* look) const;
   void TrackPeaks(double t_end);
   void RecordPeakChannels(double t, const Look& look);
@@ -170,6 +171,25 @@ void Solver::Inspect(PhaseState* state, Look* look) {
   InspectPeakChannels(table, stick, look);
 }
 
+// The peak channels at time t inside the current step, into probe_look_, for a turn of `channel`:
+// what Inspect gives them, by the same operations, without the terms that only the energies and
+// rows need. The table's acceleration, and the base's while sticking, need no propagation.
+void Solver::InspectPeakChannel(int channel, double t) {
+  const bool stick = phases_.phase() == Phase::kStick;
+  if (channel == 0 || (channel == 1 && stick)) {
+    const bool left = t > state_.t && t == phases_.table().NextBreakpoint(state_.t);  // as Propagate sets it
+    const TableSample& table = phases_.table().At(t, left ? Side::kLeft : Side::kRight);
+    probe_look_.peak_value[channel] = channel == 0 ? table.a : table.a + 0.0;  // stick: sliding_acc = 0
+    probe_look_.peak_rate[channel] = table.jerk;
+    return;
+  }
+  phases_.Propagate(&state_, t, &probe_);
+  const TableSample& table = phases_.table().At(probe_.t, probe_.side());
+  if (n_ > 0) phases_.response().Readout(probe_.y, stick ? table.a - gx_ : phases_.slip_force(), probe_look_.motion.data());
+  probe_look_.sliding_acc = stick ? 0.0 : phases_.SlidingAcceleration(&probe_);
+  InspectPeakChannels(table, stick, &probe_look_);
+}
+
 void Solver::InspectPeakChannels(const TableSample& table, bool stick, Look* look) const {
   double* value = look->peak_value.data();
   double* rate = look->peak_rate.data();
@@ -234,8 +254,7 @@ void Solver::TrackPeaks(double t_end) {
     const HermiteTurn turn = HermiteStationaryPoint(value_a, rate_a, value_b, rate_b, h);
     ++stats_.peak_turns;
     const double t = state_.t + turn.fraction * h;
-    phases_.Propagate(&state_, t, &probe_);
-    Inspect(&probe_, &probe_look_);
+    InspectPeakChannel(static_cast<int>(c), t);
     const double probe_rate = probe_look_.peak_rate[c];
     const double correction = turn.curvature != 0.0 ? -probe_rate * probe_rate / (2.0 * turn.curvature) : 0.0;
     kept.Add(t, probe_look_.peak_value[c] + correction);
