@@ -16,7 +16,7 @@ add_subdirectory(physics)
 # One folder per physics engine (docs/adding-an-engine.md): each holds its option SLIDELAB_WITH_<NAME>
 # and builds the engine, or its stub when the option is OFF, as the layer slidelab_<folder>. The
 # tests learn which were compiled from SLIDELAB_COMPILED_PHYSICS_ENGINES.
-set(physics_engines bullet ode mujoco)
+set(physics_engines bullet ode mujoco simbody)
 set(builtin_engines slidelab_native)
 set(compiled_physics_engines "")
 foreach(engine IN LISTS physics_engines)

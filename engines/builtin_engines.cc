@@ -5,6 +5,7 @@
 #include "engines/mujoco/factory.h"
 #include "engines/native/native_engines.h"
 #include "engines/ode/factory.h"
+#include "engines/simbody/factory.h"
 
 namespace slidelab {
 
@@ -25,6 +26,7 @@ void RegisterBuiltinEngines(EngineRegistry* registry) {
   registry->Add(BulletEngineEntry());
   registry->Add(OdeEngineEntry());
   registry->Add(MujocoEngineEntry());
+  registry->Add(SimbodyEngineEntry());
 }
 
 const ScenarioSections& BuiltinScenarioSections() {

@@ -56,3 +56,14 @@ compare:
     # mujoco (step 1e-4 s, joint dry friction): measured sliding NRMSE 7.7e-5, peak-to-peak 1.5e-4,
     # base NRMSE 8.3e-5, plate NRMSE 4.4e-4, heat 1.5e-4, events within 0.20 ms, all matched.
     mujoco: *flexible_physics
+    # simbody (step 1e-4 s): the same figures as ode to two digits (sliding NRMSE 7.2e-5,
+    # peak-to-peak 3.9e-5, base NRMSE 8.0e-5, plate NRMSE 4.5e-4, heat 2.2e-5), events within
+    # 0.196 ms: held to the issue's two steps (2e-4 s) instead of five.
+    simbody:
+      nrmse_sliding_disp: 1.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 1.0e-3    # 1
+      nrmse_base_acc: 1.0e-3              # 1, of the base acceleration's range
+      nrmse_plate_acc: 5.0e-3             # 1, of each plate's acceleration range
+      energy_friction_rel: 1.0e-3         # 1
+      event_shift_max: 2.0e-4             # s, two steps: a transition seen at the end of the step after it
+      events_unmatched: 0                 # count

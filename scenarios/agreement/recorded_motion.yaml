@@ -54,3 +54,7 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
     mujoco: *rigid_physics
+    # simbody: the same figures as ode to two digits (events 0.22 ms, all matched). Those events are 2.2 to
+    # 2.4 steps late, as ode's and mujoco's: the issue's two steps are not met, the shared 5-step
+    # bound (above) is kept.
+    simbody: *rigid_physics

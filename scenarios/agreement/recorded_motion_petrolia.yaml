@@ -61,3 +61,13 @@ compare:
       events_unmatched: 2                 # count: the 89 us slip above
     # mujoco catches the short slip as ode does (all events matched, within 0.24 ms): ode's bounds.
     mujoco: *rigid_physics
+    # simbody misses the 89 us slip, as bullet does (its exact velocity-level Coulomb row holds
+    # the base over that step); otherwise ode's figures (NRMSE 3.2e-5, peak-to-peak 8.2e-8, events
+    # within 0.24 ms): bullet's bounds.
+    simbody:
+      permanent_sliding_abs: 5.0e-4       # m
+      nrmse_sliding_disp: 2.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 2.0e-3    # 1
+      energy_friction_rel: 2.0e-3         # 1
+      event_shift_max: 5.0e-4             # s
+      events_unmatched: 2                 # count: the 89 us slip above

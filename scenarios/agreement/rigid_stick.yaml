@@ -33,3 +33,5 @@ compare:
     ode: *rigid_physics
     # mujoco: sliding 3e-21 m, base acceleration NRMSE 1.7e-6: the same bounds.
     mujoco: *rigid_physics
+    # simbody: sliding 5.6e-28 m, base acceleration NRMSE 1.7e-6: the same bounds.
+    simbody: *rigid_physics

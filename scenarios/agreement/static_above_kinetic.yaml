@@ -46,3 +46,12 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (permanent sliding 2.2e-5 m, events 0.18 ms).
     mujoco: *rigid_physics
+    # simbody: permanent sliding 1.1e-5 m, peak-to-peak 6.2e-5 (as bullet's), NRMSE 3.1e-4, heat
+    # 5.8e-4, events within 0.196 ms: held to the issue's two steps (2e-4 s) instead of five.
+    simbody:
+      permanent_sliding_abs: 3.0e-4       # m
+      nrmse_sliding_disp: 5.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 5.0e-3    # 1
+      energy_friction_rel: 5.0e-3         # 1
+      event_shift_max: 2.0e-4             # s, two steps: a transition seen at the end of the step after it
+      events_unmatched: 0                 # count

@@ -1,0 +1,18 @@
+#include "engines/physics/physics_agreement.h"
+#include "engines/simbody/factory.h"
+#include "engines/simbody/simbody_settings.h"
+
+namespace slidelab {
+
+EngineEntry SimbodyEntryWithoutEngine() {
+  EngineEntry entry;
+  entry.name = "simbody";
+  entry.kind = EngineKind::kPhysics;
+  entry.sections = {SimbodySection()};
+  entry.agreement_tolerances = PhysicsAgreementTolerances();
+  entry.plot_colour = "#bcbd22";
+  entry.plot_dash = "6";
+  return entry;
+}
+
+}  // namespace slidelab
