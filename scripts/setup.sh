@@ -18,6 +18,7 @@ PACKAGES=(
   libbullet-dev                             # the bullet engine (double-precision libraries)
   libode-dev                                # the ode engine
   libmujoco-dev                             # the mujoco engine (MuJoCo 2.2; 5 packages, 2.7 MB installed)
+  libsimbody-dev                            # the simbody engine (Simbody 3.7; 31 packages, 57 MB installed: LAPACK, GL and X dev packages)
   libosmesa6-dev                            # off-screen rendering (render/: Mesa llvmpipe, no GPU)
   libpng-dev                                # PNG frames and stills (render/png_writer.cc)
   ffmpeg                                    # MP4 encoding

@@ -34,6 +34,7 @@ slidelab_layer_probe(layer_physics_not_native slidelab_physics engines/native/na
 slidelab_layer_probe(layer_bullet_not_ode slidelab_bullet engines/ode/ode_settings.h fails)
 slidelab_layer_probe(layer_physics_not_bullet slidelab_physics engines/bullet/bullet_settings.h fails)
 slidelab_layer_probe(layer_mujoco_not_ode slidelab_mujoco engines/ode/ode_settings.h fails)
+slidelab_layer_probe(layer_simbody_not_mujoco slidelab_simbody engines/mujoco/mujoco_settings.h fails)
 slidelab_layer_probe(layer_api_not_registry_list slidelab_engine_api engines/builtin_engines.h fails)
 slidelab_layer_probe(layer_render_not_engines slidelab_render engines/api/engine.h fails)
 slidelab_layer_probe(layer_core_not_cli slidelab_lab cli/common/commands.h fails)

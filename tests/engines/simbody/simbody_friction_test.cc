@@ -21,9 +21,9 @@ const char* const kRigidBlock = "scenarios/engines/rigid_block_slides.yaml";
 TEST(SimbodyFriction, TheNormalForceIsTheMobilizersReactionOfTheWeightAcrossTheSlope) {
   // Closed form: N = M_t g cos(theta), whatever the sliding. 5 degrees, the free study's 53.3 kg.
   const Scenario scenario =
-      LoadTestScenario("scenarios/botero_romo_free.yaml", {"interface.incline_deg=5", "excitation.duration=1.0"});
+      LoadTestScenario("scenarios/botero_romo_free.yaml", {"interface.incline_deg=5", "excitation.duration=2.0"});
   const Result result = RunEngine("simbody", scenario);
-  const double total_mass = scenario.body.total_mass();
+  const double total_mass = scenario.total_mass();
   const double expected = total_mass * kStandardGravity * std::cos(5.0 * M_PI / 180.0);
   // N, 1e-9 relative: Simbody's reaction is rounding away from the closed form (1e-13 measured); a
   // tilt off by 0.01 degree would be 1.3e-6 relative.
@@ -56,10 +56,11 @@ TEST(SimbodyFriction, SlidingFrictionIsExactlyTheKineticCoefficientTimesTheNorma
 TEST(SimbodyFriction, ItsMassOperatorGivesWhatRealizingEveryStepGives) {
   // The default dynamics applies Simbody's M^-1 operator on the tree realized at the start; realize has
   // Simbody realize the moving state every step (its general path). Sliders along one axis keep the
-  // mass matrix and gravity's forces constant, so the two must agree to rounding: 1e-12 m over a free
-  // study's 2 s of sliding (24 mm scale), far below any modelling difference (a plate's mass off by
-  // 1e-6 would move the sliding by 1e-8 m).
-  const std::vector<std::string> sets = {"excitation.duration=1.0"};
+  // mass matrix and gravity's forces constant, so the two must agree to rounding: 1e-12 m over the
+  // free study's first 4 s (millimetres of sliding). Using the start's operator where the tree did
+  // change would differ at the scale of the change.
+  // At a 5e-4 s step (40 steps a period of the top mode) to keep the realize run short.
+  const std::vector<std::string> sets = {"excitation.duration=2.0", "engines.simbody.step=5e-4"};
   std::vector<std::string> realize = sets;
   realize.push_back("engines.simbody.dynamics=realize");
   const Result op = RunEngine("simbody", LoadTestScenario("scenarios/botero_romo_free.yaml", sets));
