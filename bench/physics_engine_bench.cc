@@ -46,6 +46,8 @@ BENCHMARK_CAPTURE(BM_FreeStudy, bullet, std::string("bullet"), std::string())->U
 BENCHMARK_CAPTURE(BM_FreeStudy, ode, std::string("ode"), std::string())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, mujoco, std::string("mujoco"), std::string())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, simbody, std::string("simbody"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, simbody_realize, std::string("simbody"), std::string("engines.simbody.dynamics=realize"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, mujoco_step_5e-4, std::string("mujoco"), std::string("engines.mujoco.step=5e-4"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, ode_quickstep, std::string("ode"), std::string("engines.ode.stepper=quick"))

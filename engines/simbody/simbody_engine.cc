@@ -30,7 +30,8 @@ class SimbodyWorldFactory : public PhysicsWorldFactory {
                            ? "Simbody realizes the state through Acceleration every step"
                            : "Simbody's M^-1 operator applied to the plates' forces each step, on the tree realized at "
                              "the start (sliders along one axis: constant mass matrix and gravity forces)";
-    info["table"] = "kinematic: its velocity over the step is the velocity the friction drives the base to";
+    info["table"] = "kinematic, a box of the plan's size: its velocity over the step is the velocity the friction "
+                    "drives the base to; a base past its end has no contact (no normal force, no friction)";
     info["contact"] = "the base's mobilizer carries it on the plane; normal force its reaction normal to the plane";
     if (plan.fixed_base) {
       info["fixed_base"] = "the base held at the table's velocity every step (a weld); the weld's force is the force "

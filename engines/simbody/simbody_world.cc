@@ -3,6 +3,7 @@
 #include <Simbody.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ struct SimbodyWorld::Impl {
   SimTK::Vector applied_udot;     // m/s2, M^-1 times the plates' forces
   SimTK::Vector base_response;    // M^-1 times a unit force on the base's mobility (1/kg)
   double normal = 0.0;            // N, the base mobilizer's reaction normal to the plane
-  int base_u = 0;
+  int base_u = 0, base_q = 0;
   std::vector<int> plate_u;
 
   Impl(const PhysicsPlan& p, const SimbodySettings& settings, double table_start, double table_vel_start);
@@ -45,6 +46,7 @@ SimbodyWorld::Impl::Impl(const PhysicsPlan& p, const SimbodySettings& settings, 
   state = system.realizeTopology();
   system.realizeModel(state);
   base_u = base.getFirstUIndex(state);
+  base_q = base.getFirstQIndex(state);
   for (const auto& plate : plate_bodies) plate_u.push_back(plate.getFirstUIndex(state));
   // The body at rest on the table (moving with it), the plates in static equilibrium along the plane.
   base.setQ(state, table_start);
@@ -144,7 +146,12 @@ WorldState SimbodyWorld::Step(const StepCommand& command) {
     m.Accelerations();
     const double free_acc = m.gravity_udot[m.base_u] + m.applied_udot[m.base_u];
     const double required = ((command.table_vel - m.u[m.base_u]) / h - free_acc) / m.base_response[m.base_u];
-    const double limit = command.friction_coefficient * std::max(m.normal, 0.0);
+    // The table is a box of the plan's size: a base past its end has no contact, no normal force and no
+    // friction (the mobilizer cannot let it fall; the driver's validity check stops such a run).
+    const double table_now = command.table_disp_next - h * command.table_vel;
+    const bool on_table = std::abs(m.q[m.base_q] - table_now) < 0.5 * (m.plan.table_size[0] + m.plan.base_size[0]);
+    const double normal = on_table ? m.normal : 0.0;
+    const double limit = command.friction_coefficient * std::max(normal, 0.0);
     const double friction = m.plan.fixed_base ? required : std::clamp(required, -limit, limit);
     m.u += h * (m.gravity_udot + m.applied_udot + friction * m.base_response);
     m.q += h * m.u;  // sliders: qdot = u
@@ -152,8 +159,8 @@ WorldState SimbodyWorld::Step(const StepCommand& command) {
 
     WorldState out = m.Read();
     out.interface_force = friction;
-    out.normal_force = m.normal;
-    out.in_contact = m.normal > 0.0;
+    out.normal_force = normal;
+    out.in_contact = on_table && normal > 0.0;
     return out;
   } catch (const SimTK::Exception::Base& e) {
     throw RunError(std::string("Simbody failed at t = ") + std::to_string(m.state.getTime()) + " s: " + e.what());
