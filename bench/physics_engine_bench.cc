@@ -48,6 +48,9 @@ BENCHMARK_CAPTURE(BM_FreeStudy, mujoco, std::string("mujoco"), std::string())->U
 BENCHMARK_CAPTURE(BM_FreeStudy, dart, std::string("dart"), std::string())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, dart_pgs, std::string("dart"), std::string("engines.dart.lcp_solver=pgs"))
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, simbody, std::string("simbody"), std::string())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FreeStudy, simbody_realize, std::string("simbody"), std::string("engines.simbody.dynamics=realize"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, mujoco_step_5e-4, std::string("mujoco"), std::string("engines.mujoco.step=5e-4"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FreeStudy, ode_quickstep, std::string("ode"), std::string("engines.ode.stepper=quick"))

@@ -6,6 +6,7 @@
 #include "engines/mujoco/factory.h"
 #include "engines/native/native_engines.h"
 #include "engines/ode/factory.h"
+#include "engines/simbody/factory.h"
 
 namespace slidelab {
 
@@ -27,6 +28,7 @@ void RegisterBuiltinEngines(EngineRegistry* registry) {
   registry->Add(OdeEngineEntry());
   registry->Add(MujocoEngineEntry());
   registry->Add(DartEngineEntry());
+  registry->Add(SimbodyEngineEntry());
 }
 
 const ScenarioSections& BuiltinScenarioSections() {

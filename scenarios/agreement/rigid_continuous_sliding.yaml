@@ -50,3 +50,7 @@ compare:
     mujoco: *rigid_physics
     # dart: the same figures as ode to three digits (peak-to-peak 1.2e-3, events within 0.23 ms).
     dart: *rigid_physics
+    # simbody: the same figures as ode to two digits (events 0.23 ms, all matched). Those events are 2.2 to
+    # 2.4 steps late, as ode's and mujoco's: the issue's two steps are not met, the shared 5-step
+    # bound (above) is kept.
+    simbody: *rigid_physics

@@ -35,3 +35,5 @@ compare:
     mujoco: *rigid_physics
     # dart: sliding 3e-14 m, base acceleration NRMSE 1.7e-6: the same bounds.
     dart: *rigid_physics
+    # simbody: sliding 5.6e-28 m, base acceleration NRMSE 1.7e-6: the same bounds.
+    simbody: *rigid_physics
