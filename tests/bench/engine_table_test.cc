@@ -47,7 +47,7 @@ TEST(EngineTable, HasOneColumnPerRegisteredEngineAndJudgesEachCompiledOne) {
   const std::vector<std::string> step_cells = Cells(steps);
   const std::vector<std::string> cells = Cells(row);
   ASSERT_EQ(cells.size(), expected.size()) << run.output;
-  EXPECT_EQ(cells[0], "engine_table_rigid_stick_slip_short");
+  EXPECT_EQ(cells[0], "rigid_stick_slip_short");  // the case file's stem, as the docs' table names cases
   for (std::size_t i = 1; i < expected.size(); ++i) {
     const std::string& name = expected[i];
     if (name == "coupled") {
