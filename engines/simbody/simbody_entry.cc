@@ -10,8 +10,6 @@ EngineEntry SimbodyEntryWithoutEngine() {
   entry.kind = EngineKind::kPhysics;
   entry.sections = {SimbodySection()};
   entry.agreement_tolerances = PhysicsAgreementTolerances();
-  entry.plot_colour = "#bcbd22";
-  entry.plot_dash = "6";
   return entry;
 }
 
