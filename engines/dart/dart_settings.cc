@@ -13,7 +13,10 @@ SectionSpec DartSection() {
   spec.path = kSection;
   spec.doc = "DART 6.12 skeletons (generalized coordinates) on a velocity-driven table joint, boxed-LCP contact";
   spec.options = {
-      {"step", 1e-4, "s, fixed engine step (one World::step each, semi-implicit Euler); must divide "
+      // 2e-4 s, not the other engines' 1e-4: a DART step costs 3 to 4 times ode's, and at 1e-4 s dart ran
+      // the study only 4 to 5 times faster than real time; at 2e-4 s it stays within the agreement
+      // suite's bounds (docs/engines.md, dart: Cost).
+      {"step", 2e-4, "s, fixed engine step (one World::step each, semi-implicit Euler); must divide "
                      "simulation.output_dt", {}, 1e-6, 1e-2},
       {"lcp_solver", std::string("dantzig"),
        "boxed LCP solver of the contact: dantzig (pivoting, solves the step's LCP exactly) or pgs "

@@ -43,8 +43,8 @@ compare:
     # mujoco (step 1e-4 s, weld: the base joint's dry friction with a 1e9 N limit): measured plate
     # NRMSE 1.9e-5, base NRMSE 2.8e-4, sliding 9.6e-10 m RMS: within the same bounds.
     mujoco: *flexible_physics
-    # dart (step 1e-4 s, weld: the contact's friction with coefficient 1000): measured plate NRMSE
-    # 1.9e-5, base NRMSE 2.8e-4, sliding 3.7e-14 m RMS: within the same bounds.
+    # dart (its default step 2e-4 s, weld: the contact's friction with coefficient 1000): measured
+    # plate NRMSE 4.1e-5, sliding 2.2e-16 m: within the same bounds.
     dart: *flexible_physics
     # simbody (weld: the base held at the table's velocity every step): plate NRMSE 1.9e-5, base
     # NRMSE 2.8e-4, sliding 4e-25 m: the same bounds.

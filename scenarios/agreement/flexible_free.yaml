@@ -56,8 +56,8 @@ compare:
     # mujoco (step 1e-4 s, joint dry friction): measured sliding NRMSE 7.7e-5, peak-to-peak 1.5e-4,
     # base NRMSE 8.3e-5, plate NRMSE 4.4e-4, heat 1.5e-4, events within 0.20 ms, all matched.
     mujoco: *flexible_physics
-    # dart (step 1e-4 s, boxed-LCP contact, Dantzig): measured sliding NRMSE 7.2e-5, peak-to-peak 3.9e-5,
-    # plate acceleration NRMSE 4.5e-4, all 18 events within 0.18 ms: mujoco's bounds.
+    # dart (its default step 2e-4 s, boxed-LCP contact, Dantzig): measured peak-to-peak 7.6e-5, plate
+    # acceleration NRMSE 9.7e-4, all 18 events within 0.37 ms: mujoco's bounds.
     dart: *flexible_physics
     # simbody (step 1e-4 s): the same figures as ode to two digits (sliding NRMSE 7.2e-5,
     # peak-to-peak 3.9e-5, base NRMSE 8.0e-5, plate NRMSE 4.5e-4, heat 2.2e-5), events within

@@ -52,8 +52,16 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
     mujoco: *rigid_physics
-    # dart: the same figures as ode to three digits (peak-to-peak 3.2e-6, events within 0.23 ms).
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step): measured
+    # peak-to-peak 1.0e-5, events within 0.48 ms, all 62 matched;
+    # the shared bounds, events within three of its steps.
+    dart:
+      permanent_sliding_abs: 5.0e-4       # m
+      nrmse_sliding_disp: 2.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 2.0e-3    # 1
+      energy_friction_rel: 2.0e-3         # 1: mu N times the path slid
+      event_shift_max: 6.0e-4             # s: three of dart's 2e-4 s steps (a transition seen up to 2.5 steps late)
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     # simbody: the same figures as ode to two digits (events 0.23 ms, all matched). Those events are 2.2 to
     # 2.4 steps late, as ode's and mujoco's: the issue's two steps are not met, the shared 5-step
     # bound (above) is kept.

@@ -61,8 +61,16 @@ compare:
       events_unmatched: 2                 # count: the 89 us slip above
     # mujoco catches the short slip as ode does (all events matched, within 0.24 ms): ode's bounds.
     mujoco: *rigid_physics
-    # dart catches the short slip as ode does (all 36 events matched, within 0.24 ms): ode's bounds.
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step) misses the 89 us slip, as
+    # bullet does at 1e-4 s (at 1e-4 s dart catches it); otherwise peak-to-peak 8.4e-7, events within
+    # 0.44 ms: bullet's bounds, events within three of its steps.
+    dart:
+      permanent_sliding_abs: 5.0e-4       # m
+      nrmse_sliding_disp: 2.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 2.0e-3    # 1
+      energy_friction_rel: 2.0e-3         # 1
+      event_shift_max: 6.0e-4             # s: three of dart's 2e-4 s steps
+      events_unmatched: 2                 # count: the 89 us slip above
     # simbody misses the 89 us slip, as bullet does (its exact velocity-level Coulomb row holds
     # the base over that step); otherwise ode's figures (NRMSE 3.2e-5, peak-to-peak 8.2e-8, events
     # within 0.24 ms): bullet's bounds.

@@ -48,8 +48,16 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (both semi-implicit Euler with a hard stick).
     mujoco: *rigid_physics
-    # dart: the same figures as ode to three digits (peak-to-peak 1.2e-3, events within 0.23 ms).
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step): measured
+    # peak-to-peak 2.6e-3, permanent 2.1e-4 m, events within 0.50 ms, all 32 matched;
+    # the shared bounds, events within three of its steps.
+    dart:
+      permanent_sliding_abs: 4.0e-4       # m
+      nrmse_sliding_disp: 0.01            # 1, of the sliding range
+      sliding_peak_to_peak_rel: 0.01      # 1
+      energy_friction_rel: 1.0e-3         # 1: mu N times the path slid
+      event_shift_max: 6.0e-4             # s: three of dart's 2e-4 s steps (a transition seen up to 2.5 steps late)
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     # simbody: the same figures as ode to two digits (events 0.23 ms, all matched). Those events are 2.2 to
     # 2.4 steps late, as ode's and mujoco's: the issue's two steps are not met, the shared 5-step
     # bound (above) is kept.

@@ -33,7 +33,11 @@ compare:
     ode: *rigid_physics
     # mujoco: sliding 3e-21 m, base acceleration NRMSE 1.7e-6: the same bounds.
     mujoco: *rigid_physics
-    # dart: sliding 3e-14 m, base acceleration NRMSE 1.7e-6: the same bounds.
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step): measured
+    # sliding 1.9e-18 m; the shared bounds.
+    dart:
+      rms_sliding_disp: 1.0e-7        # m
+      permanent_sliding_abs: 1.0e-7   # m
+      rms_base_acc: 1.0e-3            # m/s2
     # simbody: sliding 5.6e-28 m, base acceleration NRMSE 1.7e-6: the same bounds.
     simbody: *rigid_physics

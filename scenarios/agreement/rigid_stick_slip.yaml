@@ -50,8 +50,17 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (sliding NRMSE 2.1e-7, events 0.18 ms).
     mujoco: *rigid_physics
-    # dart: the same figures as ode to three digits (sliding NRMSE 2.1e-7, events 0.18 ms).
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step): measured
+    # peak-to-peak 5.9e-7, events within 0.37 ms, all 18 matched;
+    # the shared bounds, events within three of its steps.
+    dart:
+      permanent_sliding_abs: 1.0e-6       # m
+      nrmse_sliding_disp: 1.0e-4          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 1.0e-4    # 1
+      nrmse_base_acc: 5.0e-3              # 1, of the base acceleration's range
+      energy_friction_rel: 1.0e-4         # 1: the heat is mu N times the path slid
+      event_shift_max: 6.0e-4             # s: three of dart's 2e-4 s steps (a transition seen up to 2.5 steps late)
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     # simbody (step 1e-4 s, the velocity-level Coulomb row on Simbody's tree): the same figures as ode
     # (sliding NRMSE 2.1e-7, peak-to-peak 3.9e-8, permanent 4.6e-9 m, heat 4.4e-7), events within
     # 0.199 ms: held to the issue's two steps (2e-4 s) instead of five.

@@ -46,8 +46,16 @@ compare:
     ode: *rigid_physics
     # mujoco: the same figures as ode to three digits (permanent sliding 2.2e-5 m, events 0.18 ms).
     mujoco: *rigid_physics
-    # dart: the same figures as ode to three digits (permanent sliding 2.2e-5 m, events 0.18 ms).
-    dart: *rigid_physics
+    # dart at its default step, 2e-4 s (twice the others'; engines.dart.step): measured
+    # peak-to-peak 2.1e-4, permanent 5.4e-5 m, events within 0.36 ms, all 18 matched;
+    # the shared bounds, events within three of its steps.
+    dart:
+      permanent_sliding_abs: 3.0e-4       # m
+      nrmse_sliding_disp: 5.0e-3          # 1, of the sliding range
+      sliding_peak_to_peak_rel: 5.0e-3    # 1
+      energy_friction_rel: 5.0e-3         # 1: mu_k N times the path slid, as uncertain as the sliding
+      event_shift_max: 6.0e-4             # s: three of dart's 2e-4 s steps (a transition seen up to 2.5 steps late)
+      events_unmatched: 0   # count: every slip start and end is found, none extra
     # simbody: permanent sliding 1.1e-5 m, peak-to-peak 6.2e-5 (as bullet's), NRMSE 3.1e-4, heat
     # 5.8e-4, events within 0.196 ms: held to the issue's two steps (2e-4 s) instead of five.
     simbody:

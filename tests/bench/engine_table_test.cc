@@ -58,7 +58,8 @@ TEST(EngineTable, HasOneColumnPerRegisteredEngineAndJudgesEachCompiledOne) {
       // A physics engine is judged on its default tolerances and passes (the shared suite holds each to
       // far tighter bounds on this block), at its default step.
       EXPECT_NE(cells[i].find("pass"), std::string::npos) << name << ": " << cells[i];
-      EXPECT_EQ(step_cells[i], "0.0001 s") << name;
+      // Each at its default step: dart 2e-4 s (its cost, docs/engines.md), the others 1e-4 s.
+      EXPECT_EQ(step_cells[i], name == "dart" ? "0.0002 s" : "0.0001 s") << name;
     }
     // And every compiled engine matched the reference's slip events: "N/N" with N > 0.
     if (name != "coupled" && registry.compiled(name)) {
