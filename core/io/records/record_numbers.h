@@ -2,9 +2,11 @@
 // The number scanner the record readers share: from_chars over text in memory (no iostreams), numbers
 // separated by blanks or commas or running into each other as fixed-width Fortran fields do.
 
+#include <bit>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,7 +70,47 @@ namespace record_numbers_detail {
 inline constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+inline constexpr std::uint64_t kPowersOfTenInteger[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
 inline bool IsDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
+
+static_assert(std::endian::native == std::endian::little, "EightDigitRun reads the first character as the low byte");
+
+// The run of digits that the 8 bytes at p start with: their count (0 to 8), and their value into
+// *value. Eight characters at once in one 64-bit word (SWAR), as printed records hold 6 to 8
+// digits a number: a byte is a digit when subtracting '0' leaves it below 10 (a byte before the
+// first non-digit borrows nothing, so the first non-digit is always seen; what follows it is
+// shifted out). Needs 8 readable bytes at p.
+inline int EightDigitRun(const char* p, std::uint64_t* value) {
+  std::uint64_t chunk;
+  std::memcpy(&chunk, p, 8);
+  const std::uint64_t digits = chunk - 0x3030303030303030u;
+  const std::uint64_t not_digit = (digits | (digits + 0x7676767676767676u)) & 0x8080808080808080u;
+  const int count = not_digit == 0 ? 8 : std::countr_zero(not_digit) / 8;
+  if (count == 0) return 0;
+  // The run into the word's top bytes, zeros (leading zero digits) below: then the usual
+  // pairwise combination (2, 4, then 8 digits) gives its value.
+  std::uint64_t v = digits << (8 * (8 - count));
+  v = (v * 10) + (v >> 8);
+  v = (((v & 0x000000FF000000FFu) * 0x000F424000000064u) + (((v >> 16) & 0x000000FF000000FFu) * 0x0000271000000001u)) >> 32;
+  *value = static_cast<std::uint32_t>(v);
+  return count;
+}
+
+// Appends the digits at p to *mantissa (wrapping past 19 digits, which the caller rejects), counting
+// them in *digits; returns the position after them.
+inline const char* ScanDigits(const char* p, const char* last, std::uint64_t* mantissa, int* digits) {
+  while (last - p >= 8) {
+    std::uint64_t run = 0;
+    const int count = EightDigitRun(p, &run);
+    *mantissa = *mantissa * kPowersOfTenInteger[count] + run;
+    *digits += count;
+    p += count;
+    if (count < 8) return p;
+  }
+  for (; p < last && IsDigit(*p); ++p, ++*digits) *mantissa = *mantissa * 10 + static_cast<unsigned>(*p - '0');
+  return p;
+}
 
 // The fast path of RecordFromChars: the position after the number, or nullptr when it is not one
 // the path takes (from_chars then decides).
@@ -78,9 +120,18 @@ inline const char* ExactDecimal(const char* p, const char* last, double* value) 
   std::uint64_t mantissa = 0;
   int digits = 0;
   int exponent = 0;
-  for (; p < last && IsDigit(*p); ++p, ++digits) mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  // A printed record's integer part is often one digit (%E): that one alone, then any more (counts,
+  // %f) and the fraction eight at a time.
+  if (p < last && IsDigit(*p)) {
+    mantissa = static_cast<unsigned>(*p - '0');
+    digits = 1;
+    ++p;
+    if (p < last && IsDigit(*p)) p = ScanDigits(p, last, &mantissa, &digits);
+  }
   if (p < last && *p == '.') {
-    for (++p; p < last && IsDigit(*p); ++p, ++digits, --exponent) mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+    const int integer_digits = digits;
+    p = ScanDigits(p + 1, last, &mantissa, &digits);
+    exponent -= digits - integer_digits;
   }
   if (digits == 0 || digits > 19) return nullptr;  // 19 digits cannot overflow 64 bits
   if (p < last && (*p == 'e' || *p == 'E')) {
