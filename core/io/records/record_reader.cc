@@ -136,7 +136,10 @@ RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, 
   RequireDt(given_dt, path, "a column record needs excitation.dt > 0 (the file has no time step)");
   RecordSamples record;
   record.dt = given_dt;
-  record.values.reserve(text.size() / 10);
+  // At most one value a line: counting the lines (one pass at memory speed) reserves what the record
+  // needs, where a guess from the size reserved up to half as much again, enough for a large record
+  // to go past malloc's mmap threshold and fault in fresh pages on every read.
+  record.values.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   if (!ScanColumnValues(text, &record)) record = ParseColumnChecked(text, path, given_dt);
   RequireSamples(record, path);
   return record;
