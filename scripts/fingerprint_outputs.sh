@@ -19,7 +19,9 @@ rm -rf "$out"
 mkdir -p "$out/run" "$out/compare" "$out/batch"
 out=$(cd "$out" && pwd)
 
-engines=$("$slidelab" engines | awk -F'\t' '$2 !~ /not compiled/ {print $1}')
+# FINGERPRINT_ENGINES="newmark decoupled coupled" limits the runs to those engines (a change to the
+# native solver need not wait for the physics engines).
+engines=${FINGERPRINT_ENGINES:-$("$slidelab" engines | awk -F'\t' '$2 !~ /not compiled/ {print $1}')}
 for scenario in scenarios/*.yaml scenarios/agreement/*.yaml scenarios/engines/*.yaml; do
   for engine in $engines; do
     # An engine that cannot run a scenario exits 3 and writes nothing: that is part of the fingerprint.
