@@ -112,6 +112,24 @@ bool ScanColumnValues(std::string_view text, RecordSamples* record) {
   return true;
 }
 
+// What to reserve for a column record: its size over the mean length of its first 64 lines, 1 %
+// over (a printed record's lines are of one length or nearly). The old size / 10 reserved 40 %
+// more than a %E record needs, enough to take a record of 3 to 4 M values past glibc's largest
+// mmap threshold (32 MiB), where every read maps fresh pages and faults them in one at a time;
+// counting every line first cost a third of the parse of many small files. A record whose later
+// lines are shorter grows the vector as usual.
+std::size_t ColumnValuesEstimate(std::string_view text) {
+  std::size_t lines = 0, position = 0;
+  while (lines < 64 && position < text.size()) {
+    const std::size_t newline = text.find('\n', position);
+    if (newline == std::string_view::npos) break;
+    position = newline + 1;
+    ++lines;
+  }
+  if (lines < 64) return text.size() / 2 + 1;  // a short record: at most this many values
+  return text.size() * lines / position * 101 / 100 + lines;
+}
+
 // The column format line by line, each line checked whole: what names a bad line.
 RecordSamples ParseColumnChecked(std::string_view text, const std::string& path, double given_dt) {
   RecordSamples record;
@@ -136,10 +154,7 @@ RecordSamples ParseColumnRecord(std::string_view text, const std::string& path, 
   RequireDt(given_dt, path, "a column record needs excitation.dt > 0 (the file has no time step)");
   RecordSamples record;
   record.dt = given_dt;
-  // At most one value a line: counting the lines (one pass at memory speed) reserves what the record
-  // needs, where a guess from the size reserved up to half as much again, enough for a large record
-  // to go past malloc's mmap threshold and fault in fresh pages on every read.
-  record.values.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  record.values.reserve(ColumnValuesEstimate(text));
   if (!ScanColumnValues(text, &record)) record = ParseColumnChecked(text, path, given_dt);
   RequireSamples(record, path);
   return record;
