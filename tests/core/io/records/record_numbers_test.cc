@@ -57,18 +57,21 @@ TEST(RecordFromChars, PrintedNumbersOfEveryMagnitude) {
   }
 }
 
-
 // The digits are read eight characters at a time where eight remain before the end: runs of every
 // length from 0 to 20 before and after the point, ended by the end of the text or by a character
 // on either side of '0'..'9' (the bytes where a word-wide digit test could go wrong: '/' and ':',
-// and bytes with the high bit set), each at every offset from the end of the text.
+// and bytes with the high bit set), each as the whole text and again with seven characters after it
+// (short runs near the end go digit by digit, the rest eight at a time).
 TEST(RecordFromChars, DigitRunsOfEveryLengthAndEnd) {
   const std::string digits = "31415926535897932384";
   const char* ends[] = {"", "E-02", " ", ",", "/", ":", "\x7f", "\x80", "\xff", "\n1"};
   for (int integer = 0; integer <= 20; ++integer) {
     for (int fraction = -1; fraction <= 20; ++fraction) {  // -1: no point
       std::string number = digits.substr(0, integer);
-      if (fraction >= 0) number += "." + digits.substr(20 - fraction, fraction);
+      if (fraction >= 0) {
+        number += '.';
+        number += digits.substr(20 - fraction, fraction);
+      }
       for (const char* end : ends) {
         std::string text = number;
         text.append(end);
