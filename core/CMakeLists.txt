@@ -61,7 +61,7 @@ slidelab_layer(NAME compare FOLDER core/compare
   DEPENDS slidelab_model slidelab_signal fmt::fmt)
 
 slidelab_layer(NAME lab FOLDER core/lab
-  SOURCES lab_recording.cc lab_processing.cc validation_metrics.cc response_lag.cc space_filling.cc levenberg_marquardt.cc calibration.cc calibration_profile.cc
+  SOURCES lab_recording.cc lab_processing.cc validation_metrics.cc response_lag.cc space_filling.cc levenberg_marquardt.cc residual_correlation.cc calibration.cc calibration_profile.cc
     synthetic_recording.cc
   DEPENDS slidelab_io slidelab_signal fmt::fmt)
 

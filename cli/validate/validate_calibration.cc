@@ -195,7 +195,8 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
     const auto& p = setup.parameters[k];
     parameters.push_back({{"path", p.path}, {"initial", p.initial}, {"fitted", result.fitted[k]},
                           {"standard_error", result.standard_error[k]}, {"lower", p.lower}, {"upper", p.upper},
-                          {"on_bound", static_cast<bool>(result.on_bound[k])}, {"profile", interval_json(k)},
+                          {"on_bound", static_cast<bool>(result.on_bound[k])},
+                          {"at_constraint", static_cast<bool>(result.at_constraint[k])}, {"profile", interval_json(k)},
                           {"poorly_determined", poorly_determined(k)}});
   }
   j["parameters"] = parameters;
@@ -235,6 +236,7 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   j["optimizer_converged"] = result.fit.converged;
   j["explains_data"] = result.explains_data;
   j["noise_factor"] = options.noise_factor;
+  j["autocorrelation_time"] = result.autocorrelation_time;
   j["stop_reason"] = result.fit.stop_reason;
   j["wall_time_s"] = wall_time;
 
@@ -283,6 +285,7 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
     std::string flag;
     if (!result.profiles.empty() && !result.profiles[k].identifiable()) flag = " **not identifiable from these channels**";
     if (result.on_bound[k]) flag += " **on a bound**";
+    if (result.at_constraint[k]) flag += " mu_s = mu_k (the physical constraint, not a bound)";
     md += fmt::format("| {} | {:.6g} | {:.6g} | {} | [{:g}, {:g}] |{}\n", p.path, p.initial, result.fitted[k], interval,
                       p.lower, p.upper, flag);
   }
@@ -315,9 +318,12 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   }
   md += fmt::format("\nA channel is explained when its residual's robust RMS (1.4826 times its median absolute value) is within {:g} times its noise level: its own noise "
                     "(from its high-frequency residual in its quiet stretches) and its response to the drive's noise (the "
-                    "fitted model driven with a fresh noise of the table channel's level), added in quadrature. Intervals: where the profile (the others re-fitted) rises by 3.84 s^2; they "
-                    "assume independent residuals, so read them as a lower bound.\n\nCalibrated scenario files:",
-                    options.noise_factor);
+                    "fitted model driven with a fresh noise of the table channel's level), added in quadrature. Intervals (95 %): where the profile (the others and the lags re-fitted) rises by "
+                    "F(1, rows / tau - unknowns) tau s^2 = {:.3g}, s^2 the residual variance at the fit and tau = {:.1f} rows the "
+                    "residuals' integrated autocorrelation time (correlated rows carry less information than independent ones)."
+                    "\n\nCalibrated scenario files:",
+                    options.noise_factor, result.profiles.empty() ? 0.0 : result.profiles.front().threshold,
+                    result.autocorrelation_time);
   for (const auto& [name, text] : out.scenario_files) md += " " + name;
   md += "; measured and computed channels:";
   for (const auto& [name, text] : out.data_files) md += " " + name;

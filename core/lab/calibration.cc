@@ -15,6 +15,7 @@
 #include "core/base/text_split.h"
 #include "core/io/scenario_json.h"
 #include "core/lab/calibration_profile.h"
+#include "core/lab/residual_correlation.h"
 #include "core/lab/response_lag.h"
 #include "core/lab/space_filling.h"
 #include "core/lab/validation_metrics.h"
@@ -198,35 +199,70 @@ std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<Calibratio
   return out;
 }
 
+// When mu_s and mu_k are both fitted, the optimizer searches mu_k and the excess mu_s - mu_k >= 0:
+// the loader's rule mu_k <= mu_s becomes a plain bound of the search (a fit at mu_s = mu_k, where
+// the truth may lie, is then reached by a projected step instead of being refused from one side).
+struct FrictionExcess {
+  Eigen::Index static_index = -1, kinetic_index = -1;
+  bool used() const { return static_index >= 0 && kinetic_index >= 0; }
+  Eigen::VectorXd ToNatural(Eigen::VectorXd x) const {
+    if (used()) x[static_index] += x[kinetic_index];
+    return x;
+  }
+  Eigen::VectorXd ToSearch(Eigen::VectorXd v) const {
+    if (used()) v[static_index] -= v[kinetic_index];
+    return v;
+  }
+  // A C A^T with A the identity plus A(static, kinetic) = 1: the covariance of the parameters.
+  Eigen::MatrixXd CovarianceToNatural(const Eigen::MatrixXd& c) const {
+    if (!used() || c.rows() == 0) return c;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Identity(c.rows(), c.cols());
+    a(static_index, kinetic_index) = 1.0;
+    return a * c * a.transpose();
+  }
+};
+
+FrictionExcess FindFrictionExcess(const std::vector<CalibrationParameter>& parameters) {
+  FrictionExcess excess;
+  for (std::size_t j = 0; j < parameters.size(); ++j) {
+    if (parameters[j].path == "interface.friction.static") excess.static_index = static_cast<Eigen::Index>(j);
+    if (parameters[j].path == "interface.friction.kinetic") excess.kinetic_index = static_cast<Eigen::Index>(j);
+  }
+  return excess;
+}
+
 }  // namespace
 
 CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const std::vector<CalibrationParameter>& parameters,
                             const RunEngine& run, const CalibrationOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  // The unknowns: the parameters, then one lag per recording.
+  // The unknowns: the parameters, then one lag per recording. `natural` is the problem in the
+  // parameters themselves (the profiles use it); `problem` the one the optimizer searches, where mu_s
+  // is replaced by its excess over mu_k when both are fitted (FrictionExcess).
   const auto n = static_cast<Eigen::Index>(parameters.size());
   const auto m = n + static_cast<Eigen::Index>(targets.size());
-  LeastSquaresProblem problem;
-  problem.lower.resize(m);
-  problem.upper.resize(m);
-  problem.scale.resize(m);
+  const FrictionExcess excess = FindFrictionExcess(parameters);
+  LeastSquaresProblem natural;
+  natural.lower.resize(m);
+  natural.upper.resize(m);
+  natural.scale.resize(m);
   Eigen::VectorXd start(m);
   for (Eigen::Index j = 0; j < n; ++j) {
     const CalibrationParameter& p = parameters[j];
-    problem.lower[j] = p.lower;
-    problem.upper[j] = p.upper;
-    problem.scale[j] = p.initial != 0.0 ? std::abs(p.initial) : (p.upper - p.lower) / 10.0;
+    natural.lower[j] = p.lower;
+    natural.upper[j] = p.upper;
+    natural.scale[j] = p.initial != 0.0 ? std::abs(p.initial) : (p.upper - p.lower) / 10.0;
     start[j] = p.initial;
   }
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const Eigen::Index j = n + static_cast<Eigen::Index>(t);
-    problem.lower[j] = -targets[t].max_lag;
-    problem.upper[j] = targets[t].max_lag;
-    problem.scale[j] = targets[t].processed->recording->dt;
+    natural.lower[j] = -targets[t].max_lag;
+    natural.upper[j] = targets[t].max_lag;
+    natural.scale[j] = targets[t].processed->recording->dt;
     start[j] = std::clamp(targets[t].lag, -targets[t].max_lag, targets[t].max_lag);
     if (targets[t].lag_model_free) {
-      problem.lower[j] = std::max(problem.lower[j], start[j] - kStickLagRefinement);
-      problem.upper[j] = std::min(problem.upper[j], start[j] + kStickLagRefinement);
+      natural.lower[j] = std::max(natural.lower[j], start[j] - kStickLagRefinement);
+      natural.upper[j] = std::min(natural.upper[j], start[j] + kStickLagRefinement);
     }
   }
   auto split = [n](const Eigen::VectorXd& x, std::vector<double>* values, std::vector<double>* lags) {
@@ -234,12 +270,24 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     lags->assign(x.data() + n, x.data() + x.size());
   };
   std::atomic<int> evaluations{0};
-  problem.residuals = [&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+  natural.residuals = [&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     ++evaluations;
     std::vector<double> values, lags;
     split(x, &values, &lags);
     return CalibrationResiduals(targets, parameters, values, lags, run, r);
   };
+  LeastSquaresProblem problem = natural;
+  if (excess.used()) {
+    const Eigen::Index s = excess.static_index, k = excess.kinetic_index;
+    problem.lower[s] = 0.0;  // the physical constraint mu_k <= mu_s, not a search bound
+    problem.upper[s] = natural.upper[s] - natural.lower[k];
+    problem.scale[s] = std::max(start[s] - start[k], 0.1 * natural.scale[s]);
+    problem.residuals = [&, s](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+      const Eigen::VectorXd v = excess.ToNatural(x);
+      if (v[s] < natural.lower[s] || v[s] > natural.upper[s]) return false;  // mu_s outside its own bounds
+      return natural.residuals(v, r);
+    };
+  }
   CalibrationResult result;
   Eigen::VectorXd r;
   std::vector<double> values, lags;
@@ -253,7 +301,8 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
   // (found where the model is not in question, so a poor trial does not pull them).
   const int points = options.design_points > 0 ? options.design_points : std::max<int>(16, 8 * static_cast<int>(n));
   const auto design = LatinHypercube(points, static_cast<int>(n), options.seed);
-  std::vector<Eigen::VectorXd> trials(points, start);
+  const Eigen::VectorXd search_start = excess.ToSearch(start);
+  std::vector<Eigen::VectorXd> trials(points, search_start);
   std::vector<double> costs(points, INFINITY);
   for (int i = 0; i < points; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) trials[i][j] = problem.lower[j] + design[i][j] * (problem.upper[j] - problem.lower[j]);
@@ -264,7 +313,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
   });
   result.design_points = points;
   result.design_admissible = static_cast<int>(std::count_if(costs.begin(), costs.end(), [](double c) { return std::isfinite(c); }));
-  trials.push_back(start);
+  trials.push_back(search_start);
   costs.push_back(start_cost);
   std::vector<int> order(trials.size());
   std::iota(order.begin(), order.end(), 0);
@@ -281,13 +330,19 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
               [&](int i) { fits[i] = MinimizeRobustLeastSquares(problem, starts[i], options.lm); });
   std::size_t best = 0;
   for (std::size_t i = 0; i < fits.size(); ++i) {
-    result.polish_starts.emplace_back(starts[i].data(), starts[i].data() + n);
+    const Eigen::VectorXd from = excess.ToNatural(starts[i]);
+    result.polish_starts.emplace_back(from.data(), from.data() + n);
     result.polish_costs.push_back(fits[i].cost_final);
     if (fits[i].cost_final < fits[best].cost_final) best = i;
   }
   result.fit = fits[best];
   result.fit.cost_initial = start_cost;  // "before": at the scenario's values
-  split(result.fit.p, &result.fitted, &result.lags);
+  // Back to the parameters themselves: the solution and its covariance (mu_s = excess + mu_k is linear).
+  const Eigen::VectorXd optimum = excess.ToNatural(result.fit.p);
+  result.fit.p = optimum;
+  result.fit.covariance = excess.CovarianceToNatural(result.fit.covariance);
+  result.fit.standard_error = result.fit.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  split(optimum, &result.fitted, &result.lags);
   const std::vector<double> errors(result.fit.standard_error.data(), result.fit.standard_error.data() + m);
   result.standard_error.assign(errors.begin(), errors.begin() + n);
   result.lag_standard_error.assign(errors.begin() + n, errors.end());
@@ -303,6 +358,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     drive_noise.assign(targets.size(), std::vector<double>());
   }
   std::size_t offset = 0;  // into r, the residuals at the fit: per target, per channel, per row
+  double tau_weighted = 0.0;  // sum over channels of (sum of squared residuals) times tau
   for (std::size_t t = 0; t < targets.size(); ++t) {
     std::vector<ChannelFit> fits_t;
     for (std::size_t c = 0; c < targets[t].channels.size(); ++c) {
@@ -319,6 +375,9 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
       // timing within a sample gives a residual of the jump's size, do not decide it.
       std::vector<double> magnitude(rows);
       for (std::size_t i = 0; i < rows; ++i) magnitude[i] = std::abs(r[static_cast<Eigen::Index>(offset + i)]) * std::sqrt(sum2);
+      const std::vector<double> channel_r(r.data() + offset, r.data() + offset + rows);
+      f.autocorrelation_time = IntegratedAutocorrelationTime(channel_r);
+      tau_weighted += f.autocorrelation_time * r.segment(static_cast<Eigen::Index>(offset), static_cast<Eigen::Index>(rows)).squaredNorm();
       offset += rows;
       std::nth_element(magnitude.begin(), magnitude.begin() + static_cast<long>(rows / 2), magnitude.end());
       f.residual_robust_rms = 1.4826 * magnitude[rows / 2];
@@ -339,23 +398,28 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     }
   }
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double tolerance = 1e-6 * (problem.upper[j] - problem.lower[j]);
-    result.on_bound.push_back(result.fitted[j] <= problem.lower[j] + tolerance || result.fitted[j] >= problem.upper[j] - tolerance);
+    const double tolerance = 1e-6 * (natural.upper[j] - natural.lower[j]);
+    result.on_bound.push_back(result.fitted[j] <= natural.lower[j] + tolerance || result.fitted[j] >= natural.upper[j] - tolerance);
   }
 
-  // Profiles: the 95 % interval of one parameter where the cost rises by 3.84 s^2 (chi-square, one
-  // degree of freedom), s^2 the residual variance at the fit over (rows - unknowns).
+  // Profiles: the 95 % interval of one parameter where the cost rises by F(1, rows / tau - unknowns)
+  // tau s^2: s^2 the residual variance at the fit over (rows - unknowns), tau the residuals'
+  // integrated autocorrelation time (pooled over the channels, weighted by their squared residuals):
+  // correlated rows carry less information than independent ones (residual_correlation.h).
+  const double rows_total = static_cast<double>(r.size());
+  result.autocorrelation_time = r.squaredNorm() > 0.0 ? std::max(1.0, tau_weighted / r.squaredNorm()) : 1.0;
   if (options.profile) {
-    const double dof = std::max<double>(1.0, static_cast<double>(r.size() - m));
-    const double threshold = 3.84 * result.fit.cost_final / dof;
+    const double dof = std::max<double>(1.0, rows_total - static_cast<double>(m));
+    const double dof_effective = std::max<double>(1.0, rows_total / result.autocorrelation_time - static_cast<double>(m));
+    const double threshold = FQuantile95OneDof(dof_effective) * result.autocorrelation_time * result.fit.cost_final / dof;
     LmOptions profile_options = options.lm;
     profile_options.max_iterations = 8;  // warm-started next to the previous point: a few steps do
     profile_options.cost_tolerance = 1e-5;
     std::vector<ProfileSide> sides(2 * n);
     ParallelFor(static_cast<int>(2 * n), options.threads, [&](int i) {
       const Eigen::Index k = i / 2;
-      const double first = std::max(2.0 * result.standard_error[k], 1e-3 * problem.scale[k]);
-      sides[i] = ProfileOneSide(problem, result.fit.p, result.fit.cost_final, k, i % 2 ? 1 : -1, first, threshold,
+      const double first = std::max(2.0 * std::sqrt(result.autocorrelation_time) * result.standard_error[k], 1e-3 * natural.scale[k]);
+      sides[i] = ProfileOneSide(natural, result.fit.p, result.fit.cost_final, k, i % 2 ? 1 : -1, first, threshold,
                                 profile_options);
     });
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -377,6 +441,20 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
       profile.upper_open = up.open;
       result.profiles.push_back(profile);
     }
+  }
+
+  // mu_s = mu_k: the fit on the physical constraint, a legitimate answer (no jump of the friction at a
+  // slip's start), not a search bound; the report says so.
+  result.at_constraint.assign(parameters.size(), false);
+  if (excess.used()) {
+    const Eigen::Index s = excess.static_index, k = excess.kinetic_index;
+    if (result.fitted[s] - result.fitted[k] <= 1e-6 * (natural.upper[s] - natural.lower[k])) {
+      result.at_constraint[s] = result.at_constraint[k] = true;
+    }
+  }
+  std::string constraint_note;
+  if (excess.used() && result.at_constraint[excess.static_index]) {
+    constraint_note = "; mu_s = mu_k: the fit is on the physical constraint mu_k <= mu_s (a legitimate answer, not a search bound)";
   }
 
   // The verdict, the first that applies.
@@ -407,6 +485,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     result.verdict_reason = fmt::format("the optimizer's test passed ({}) and every channel's robust residual RMS is within {:g} "
                                         "times its noise level", result.fit.stop_reason, options.noise_factor);
   }
+  result.verdict_reason += constraint_note;
   result.evaluations = evaluations;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -81,7 +81,7 @@ struct CalibrationOptions {
 // lags) re-fitted.
 struct ParameterProfile {
   std::vector<double> values, costs;  // ascending values; costs: sum of NRMSE^2
-  double threshold = 0.0;             // the cost rise that bounds the 95 % interval
+  double threshold = 0.0;             // the cost rise that bounds the 95 % interval: F(1, dof_eff) tau s^2
   double lower = 0.0, upper = 0.0;    // the interval; a bound when the profile does not rise that much
   bool lower_open = false, upper_open = false;  // the profile stays below the threshold down to / up to the bound
   bool identifiable() const { return !lower_open && !upper_open; }
@@ -97,6 +97,7 @@ struct ChannelFit {
   double residual_rms = 0.0;  // SI unit: rms(computed - measured)
   double residual_robust_rms = 0.0;  // SI unit: 1.4826 median |computed - measured|
   bool explained = false;     // residual_robust_rms <= noise_factor * expected
+  double autocorrelation_time = 1.0;  // rows: the residual's integrated autocorrelation time (residual_correlation.h)
 };
 
 struct CalibrationResult {
@@ -116,7 +117,9 @@ struct CalibrationResult {
   std::vector<std::vector<ChannelFit>> channel_fit;  // per target, per fitted channel
   std::vector<ParameterProfile> profiles;            // per parameter (empty without options.profile)
   Eigen::MatrixXd correlation;                       // of the parameters, from the covariance at the fit
-  std::vector<bool> on_bound;                        // per parameter: within 1e-6 of the range of a bound
+  std::vector<bool> on_bound;                        // per parameter: within 1e-6 of the range of a search bound
+  std::vector<bool> at_constraint;  // per parameter: mu_s and mu_k when the fit has mu_s = mu_k (not a bound)
+  double autocorrelation_time = 1.0;  // rows: the residuals' pooled one, which widens the profile threshold
   bool explains_data = false;                        // every channel explained
   std::string verdict;  // "converged", "not converged", "not identifiable", "on a bound"
   std::string verdict_reason;
