@@ -237,6 +237,7 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   j["explains_data"] = result.explains_data;
   j["noise_factor"] = options.noise_factor;
   j["autocorrelation_time"] = result.autocorrelation_time;
+  j["restarts"] = result.restarts;
   j["stop_reason"] = result.fit.stop_reason;
   j["wall_time_s"] = wall_time;
 

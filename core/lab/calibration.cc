@@ -161,17 +161,24 @@ void ParallelFor(int count, unsigned threads, const std::function<void(int)>& fn
   for (auto& thread : pool) thread.join();
 }
 
+// Seeded draws of a fresh drive noise (below): enough for the noise level and a variance of the
+// parameters (a chi-square of 8 degrees of freedom: the variance within a factor 2 at 90 %).
+constexpr int kDriveNoiseDraws = 8;
+
 // Per target and fitted channel, the RMS change of the fitted model's channel when its drive gets a
-// fresh white noise of the table channel's level (two seeded draws): the part of the residual a
-// perfect model still has, because the measured drive carries the table accelerometer's noise.
+// fresh white noise of the table channel's level (seeded draws): the part of the residual a perfect
+// model still has, because the measured drive carries the table accelerometer's noise. `draws`
+// receives each draw's change in the residuals' layout and scale (CalibrationResiduals).
 std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<CalibrationTarget>& targets,
                                                     const std::vector<CalibrationParameter>& parameters,
                                                     const std::vector<double>& values, const std::vector<double>& lags,
-                                                    const RunEngine& run, std::uint32_t seed) {
+                                                    const RunEngine& run, std::uint32_t seed,
+                                                    std::vector<std::vector<double>>* draws) {
   std::vector<std::vector<double>> out;
   std::mt19937 random(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
-  constexpr int kDraws = 2;
+  constexpr int kDraws = kDriveNoiseDraws;
+  draws->assign(kDraws, {});
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const CalibrationTarget& target = targets[t];
     const ProcessedRecording& processed = *target.processed;
@@ -189,7 +196,13 @@ std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<Calibratio
       for (std::size_t c = 0; c < target.channels.size(); ++c) {
         const auto a = ChannelOnRecordingTimes(clean, target.channels[c], dt, rows, lags[t]);
         const auto b = ChannelOnRecordingTimes(shaken, target.channels[c], dt, rows, lags[t]);
-        for (std::size_t i = 0; i < rows; ++i) sum2[c] += (a[i] - b[i]) * (a[i] - b[i]);
+        double measured2 = 0.0;
+        for (double v : processed.find(target.channels[c])->values) measured2 += v * v;
+        const double norm = std::sqrt(std::max(measured2, 1e-300));
+        for (std::size_t i = 0; i < rows; ++i) {
+          sum2[c] += (a[i] - b[i]) * (a[i] - b[i]);
+          (*draws)[draw].push_back((b[i] - a[i]) / norm);
+        }
       }
     }
     std::vector<double> rms;
@@ -197,6 +210,47 @@ std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<Calibratio
     out.push_back(rms);
   }
   return out;
+}
+
+// Per parameter, the part of the profile threshold the drive's noise adds: the model is driven by the
+// measured table channel, whose noise moves the fit as well as the residuals (errors in the input).
+// Linearized at the fit: each draw's change of the model's channels under a fresh drive noise, dr,
+// moves the parameters by -(J^T J)^+ J^T dr; their mean square over the draws, var_k, is a cost rise
+// of var_k / [(J^T J)^+]_kk along the profile. J by forward differences (backward at a bound or a
+// refused point), in parallel.
+std::vector<double> DriveNoiseCostRise(const LeastSquaresProblem& natural, const Eigen::VectorXd& optimum,
+                                       const Eigen::VectorXd& r, const std::vector<std::vector<double>>& draws,
+                                       Eigen::Index n, unsigned threads) {
+  std::vector<double> rise(static_cast<std::size_t>(n), 0.0);
+  if (draws.empty()) return rise;
+  const Eigen::Index m = optimum.size();
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(r.size(), m);
+  ParallelFor(static_cast<int>(m), threads, [&](int j) {
+    const double h = 1e-4 * natural.scale[j];
+    for (double sign : {1.0, -1.0}) {
+      Eigen::VectorXd q = optimum, rq;
+      q[j] += sign * h;
+      if (q[j] < natural.lower[j] || q[j] > natural.upper[j] || !natural.residuals(q, &rq) || rq.size() != r.size()) continue;
+      jacobian.col(j) = (rq - r) / (sign * h);
+      break;
+    }
+  });
+  const Eigen::MatrixXd inverse = (jacobian.transpose() * jacobian).completeOrthogonalDecomposition().pseudoInverse();
+  Eigen::VectorXd mean_square = Eigen::VectorXd::Zero(m);
+  int used = 0;
+  for (const auto& draw : draws) {
+    if (static_cast<Eigen::Index>(draw.size()) != r.size()) continue;
+    const Eigen::Map<const Eigen::VectorXd> dr(draw.data(), r.size());
+    const Eigen::VectorXd shift = inverse * (jacobian.transpose() * dr);
+    mean_square += shift.cwiseAbs2();
+    ++used;
+  }
+  if (used == 0) return rise;
+  mean_square /= used;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (inverse(k, k) > 0.0) rise[k] = mean_square[k] / inverse(k, k);
+  }
+  return rise;
 }
 
 // When mu_s and mu_k are both fitted, the optimizer searches mu_k and the excess mu_s - mu_k >= 0:
@@ -337,110 +391,137 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
   }
   result.fit = fits[best];
   result.fit.cost_initial = start_cost;  // "before": at the scenario's values
-  // Back to the parameters themselves: the solution and its covariance (mu_s = excess + mu_k is linear).
-  const Eigen::VectorXd optimum = excess.ToNatural(result.fit.p);
-  result.fit.p = optimum;
-  result.fit.covariance = excess.CovarianceToNatural(result.fit.covariance);
-  result.fit.standard_error = result.fit.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  split(optimum, &result.fitted, &result.lags);
-  const std::vector<double> errors(result.fit.standard_error.data(), result.fit.standard_error.data() + m);
-  result.standard_error.assign(errors.begin(), errors.begin() + n);
-  result.lag_standard_error.assign(errors.begin() + n, errors.end());
-  CalibrationResiduals(targets, parameters, result.fitted, result.lags, run, &r, &result.nrmse_after);
-  for (const auto& target : targets) result.calibrated.push_back(ScenarioWithValues(target, parameters, result.fitted));
+  // The analysis of the fit; a profile that finds a lower cost than the fit's (the others re-fitted
+  // from a point the polish did not start from) restarts the polish from there, at most kRestarts times.
+  constexpr int kRestarts = 2;
+  for (int round = 0;; ++round) {
+    std::vector<ProfileSide> sides_found;  // both sides of each parameter's profile, when profiled
+    result.calibrated.clear();
+    result.channel_fit.clear();
+    result.on_bound.clear();
+    result.profiles.clear();
+    // Back to the parameters themselves: the solution and its covariance (mu_s = excess + mu_k is linear).
+    const Eigen::VectorXd optimum = excess.ToNatural(result.fit.p);
+    result.fit.p = optimum;
+    result.fit.covariance = excess.CovarianceToNatural(result.fit.covariance);
+    result.fit.standard_error = result.fit.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    split(optimum, &result.fitted, &result.lags);
+    const std::vector<double> errors(result.fit.standard_error.data(), result.fit.standard_error.data() + m);
+    result.standard_error.assign(errors.begin(), errors.begin() + n);
+    result.lag_standard_error.assign(errors.begin() + n, errors.end());
+    CalibrationResiduals(targets, parameters, result.fitted, result.lags, run, &r, &result.nrmse_after);
+    for (const auto& target : targets) result.calibrated.push_back(ScenarioWithValues(target, parameters, result.fitted));
 
-  // Does the fit explain the data to the noise level? Each channel's residual RMS against its noise.
-  result.explains_data = true;
-  std::vector<std::vector<double>> drive_noise;
-  try {
-    drive_noise = DriveNoiseResponse(targets, parameters, result.fitted, result.lags, run, options.seed);
-  } catch (const std::exception&) {
-    drive_noise.assign(targets.size(), std::vector<double>());
-  }
-  std::size_t offset = 0;  // into r, the residuals at the fit: per target, per channel, per row
-  double tau_weighted = 0.0;  // sum over channels of (sum of squared residuals) times tau
-  for (std::size_t t = 0; t < targets.size(); ++t) {
-    std::vector<ChannelFit> fits_t;
-    for (std::size_t c = 0; c < targets[t].channels.size(); ++c) {
-      const LabChannel& channel = *targets[t].processed->find(targets[t].channels[c]);
-      double sum2 = 0.0;
-      for (double v : channel.values) sum2 += v * v;
-      ChannelFit f;
-      f.noise = EstimateWhiteNoise(channel.values, static_cast<int>(std::lround(0.5 / targets[t].processed->recording->dt)));
-      f.drive_noise = c < drive_noise[t].size() ? drive_noise[t][c] : INFINITY;
-      f.expected = std::hypot(f.noise, f.drive_noise);
-      const std::size_t rows = channel.values.size();
-      f.residual_rms = result.nrmse_after[t][c] * std::sqrt(sum2 / static_cast<double>(rows));
-      // The residual's robust RMS (1.4826 MAD about zero): the few samples at a stick-slip jump, where a
-      // timing within a sample gives a residual of the jump's size, do not decide it.
-      std::vector<double> magnitude(rows);
-      for (std::size_t i = 0; i < rows; ++i) magnitude[i] = std::abs(r[static_cast<Eigen::Index>(offset + i)]) * std::sqrt(sum2);
-      const std::vector<double> channel_r(r.data() + offset, r.data() + offset + rows);
-      f.autocorrelation_time = IntegratedAutocorrelationTime(channel_r);
-      tau_weighted += f.autocorrelation_time * r.segment(static_cast<Eigen::Index>(offset), static_cast<Eigen::Index>(rows)).squaredNorm();
-      offset += rows;
-      std::nth_element(magnitude.begin(), magnitude.begin() + static_cast<long>(rows / 2), magnitude.end());
-      f.residual_robust_rms = 1.4826 * magnitude[rows / 2];
-      f.explained = f.residual_robust_rms <= options.noise_factor * f.expected;
-      result.explains_data = result.explains_data && f.explained;
-      fits_t.push_back(f);
+    // Does the fit explain the data to the noise level? Each channel's residual RMS against its noise.
+    result.explains_data = true;
+    std::vector<std::vector<double>> drive_noise, drive_draws;
+    try {
+      drive_noise = DriveNoiseResponse(targets, parameters, result.fitted, result.lags, run, options.seed, &drive_draws);
+    } catch (const std::exception&) {
+      drive_noise.assign(targets.size(), std::vector<double>());
+      drive_draws.clear();
     }
-    result.channel_fit.push_back(fits_t);
-  }
-
-  // Correlations of the parameters, from the covariance at the fit.
-  const Eigen::MatrixXd& cov = result.fit.covariance;
-  result.correlation = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double d = std::sqrt(cov(i, i) * cov(j, j));
-      result.correlation(i, j) = d > 0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
-    }
-  }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double tolerance = 1e-6 * (natural.upper[j] - natural.lower[j]);
-    result.on_bound.push_back(result.fitted[j] <= natural.lower[j] + tolerance || result.fitted[j] >= natural.upper[j] - tolerance);
-  }
-
-  // Profiles: the 95 % interval of one parameter where the cost rises by F(1, rows / tau - unknowns)
-  // tau s^2: s^2 the residual variance at the fit over (rows - unknowns), tau the residuals'
-  // integrated autocorrelation time (pooled over the channels, weighted by their squared residuals):
-  // correlated rows carry less information than independent ones (residual_correlation.h).
-  const double rows_total = static_cast<double>(r.size());
-  result.autocorrelation_time = r.squaredNorm() > 0.0 ? std::max(1.0, tau_weighted / r.squaredNorm()) : 1.0;
-  if (options.profile) {
-    const double dof = std::max<double>(1.0, rows_total - static_cast<double>(m));
-    const double dof_effective = std::max<double>(1.0, rows_total / result.autocorrelation_time - static_cast<double>(m));
-    const double threshold = FQuantile95OneDof(dof_effective) * result.autocorrelation_time * result.fit.cost_final / dof;
-    LmOptions profile_options = options.lm;
-    profile_options.max_iterations = 8;  // warm-started next to the previous point: a few steps do
-    profile_options.cost_tolerance = 1e-5;
-    std::vector<ProfileSide> sides(2 * n);
-    ParallelFor(static_cast<int>(2 * n), options.threads, [&](int i) {
-      const Eigen::Index k = i / 2;
-      const double first = std::max(2.0 * std::sqrt(result.autocorrelation_time) * result.standard_error[k], 1e-3 * natural.scale[k]);
-      sides[i] = ProfileOneSide(natural, result.fit.p, result.fit.cost_final, k, i % 2 ? 1 : -1, first, threshold,
-                                profile_options);
-    });
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const ProfileSide& down = sides[2 * k];
-      const ProfileSide& up = sides[2 * k + 1];
-      ParameterProfile profile;
-      profile.threshold = threshold;
-      for (std::size_t i = down.values.size(); i-- > 0;) {
-        profile.values.push_back(down.values[i]);
-        profile.costs.push_back(down.costs[i]);
+    std::size_t offset = 0;  // into r, the residuals at the fit: per target, per channel, per row
+    double tau_weighted = 0.0;  // sum over channels of (sum of squared residuals) times tau
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      std::vector<ChannelFit> fits_t;
+      for (std::size_t c = 0; c < targets[t].channels.size(); ++c) {
+        const LabChannel& channel = *targets[t].processed->find(targets[t].channels[c]);
+        double sum2 = 0.0;
+        for (double v : channel.values) sum2 += v * v;
+        ChannelFit f;
+        f.noise = EstimateWhiteNoise(channel.values, static_cast<int>(std::lround(0.5 / targets[t].processed->recording->dt)));
+        f.drive_noise = c < drive_noise[t].size() ? drive_noise[t][c] : INFINITY;
+        f.expected = std::hypot(f.noise, f.drive_noise);
+        const std::size_t rows = channel.values.size();
+        f.residual_rms = result.nrmse_after[t][c] * std::sqrt(sum2 / static_cast<double>(rows));
+        // The residual's robust RMS (1.4826 MAD about zero): the few samples at a stick-slip jump, where a
+        // timing within a sample gives a residual of the jump's size, do not decide it.
+        std::vector<double> magnitude(rows);
+        for (std::size_t i = 0; i < rows; ++i) magnitude[i] = std::abs(r[static_cast<Eigen::Index>(offset + i)]) * std::sqrt(sum2);
+        const std::vector<double> channel_r(r.data() + offset, r.data() + offset + rows);
+        f.autocorrelation_time = IntegratedAutocorrelationTime(channel_r);
+        tau_weighted += f.autocorrelation_time * r.segment(static_cast<Eigen::Index>(offset), static_cast<Eigen::Index>(rows)).squaredNorm();
+        offset += rows;
+        std::nth_element(magnitude.begin(), magnitude.begin() + static_cast<long>(rows / 2), magnitude.end());
+        f.residual_robust_rms = 1.4826 * magnitude[rows / 2];
+        f.explained = f.residual_robust_rms <= options.noise_factor * f.expected;
+        result.explains_data = result.explains_data && f.explained;
+        fits_t.push_back(f);
       }
-      profile.values.push_back(result.fitted[k]);
-      profile.costs.push_back(result.fit.cost_final);
-      profile.values.insert(profile.values.end(), up.values.begin(), up.values.end());
-      profile.costs.insert(profile.costs.end(), up.costs.begin(), up.costs.end());
-      profile.lower = down.end;
-      profile.upper = up.end;
-      profile.lower_open = down.open;
-      profile.upper_open = up.open;
-      result.profiles.push_back(profile);
+      result.channel_fit.push_back(fits_t);
     }
+
+    // Correlations of the parameters, from the covariance at the fit.
+    const Eigen::MatrixXd& cov = result.fit.covariance;
+    result.correlation = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double d = std::sqrt(cov(i, i) * cov(j, j));
+        result.correlation(i, j) = d > 0 ? cov(i, j) / d : (i == j ? 1.0 : 0.0);
+      }
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double tolerance = 1e-6 * (natural.upper[j] - natural.lower[j]);
+      result.on_bound.push_back(result.fitted[j] <= natural.lower[j] + tolerance || result.fitted[j] >= natural.upper[j] - tolerance);
+    }
+
+    // Profiles: the 95 % interval of one parameter where the cost rises by F(1, rows / tau - unknowns)
+    // tau s^2: s^2 the residual variance at the fit over (rows - unknowns), tau the residuals'
+    // integrated autocorrelation time (pooled over the channels, weighted by their squared residuals):
+    // correlated rows carry less information than independent ones (residual_correlation.h).
+    const double rows_total = static_cast<double>(r.size());
+    result.autocorrelation_time = r.squaredNorm() > 0.0 ? std::max(1.0, tau_weighted / r.squaredNorm()) : 1.0;
+    if (options.profile) {
+      const double dof = std::max<double>(1.0, rows_total - static_cast<double>(m));
+      const double dof_effective = std::max<double>(1.0, rows_total / result.autocorrelation_time - static_cast<double>(m));
+      const double residual_part = result.autocorrelation_time * result.fit.cost_final / dof;
+      const std::vector<double> drive_part = DriveNoiseCostRise(natural, optimum, r, drive_draws, n, options.threads);
+      std::vector<double> thresholds(n);
+      for (Eigen::Index k = 0; k < n; ++k) thresholds[k] = FQuantile95OneDof(dof_effective) * (residual_part + drive_part[k]);
+      LmOptions profile_options = options.lm;
+      profile_options.max_iterations = 8;  // warm-started next to the previous point: a few steps do
+      profile_options.cost_tolerance = 1e-5;
+      std::vector<ProfileSide>& sides = sides_found;
+      sides.assign(2 * n, ProfileSide{});
+      ParallelFor(static_cast<int>(2 * n), options.threads, [&](int i) {
+        const Eigen::Index k = i / 2;
+        const double first = std::max(2.0 * std::sqrt(result.autocorrelation_time) * result.standard_error[k], 1e-3 * natural.scale[k]);
+        sides[i] = ProfileOneSide(natural, result.fit.p, result.fit.cost_final, k, i % 2 ? 1 : -1, first, thresholds[k],
+                                  profile_options);
+      });
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const ProfileSide& down = sides[2 * k];
+        const ProfileSide& up = sides[2 * k + 1];
+        ParameterProfile profile;
+        profile.threshold = thresholds[k];
+        profile.drive_noise_share = thresholds[k] > 0.0 ? FQuantile95OneDof(dof_effective) * drive_part[k] / thresholds[k] : 0.0;
+        for (std::size_t i = down.values.size(); i-- > 0;) {
+          profile.values.push_back(down.values[i]);
+          profile.costs.push_back(down.costs[i]);
+        }
+        profile.values.push_back(result.fitted[k]);
+        profile.costs.push_back(result.fit.cost_final);
+        profile.values.insert(profile.values.end(), up.values.begin(), up.values.end());
+        profile.costs.insert(profile.costs.end(), up.costs.begin(), up.costs.end());
+        profile.lower = down.end;
+        profile.upper = up.end;
+        profile.lower_open = down.open;
+        profile.upper_open = up.open;
+        result.profiles.push_back(profile);
+      }
+    }
+    double lowest = result.fit.cost_final;
+    Eigen::VectorXd better;
+    for (const ProfileSide& side : sides_found) {
+      if (side.best_cost < lowest) lowest = side.best_cost, better = side.best;
+    }
+    if (round >= kRestarts || better.size() == 0 || !(lowest < (1.0 - 1e-3) * result.fit.cost_final)) break;
+    LmResult again = MinimizeRobustLeastSquares(problem, excess.ToSearch(better), options.lm);
+    if (!(again.cost_final < result.fit.cost_final)) break;
+    again.cost_initial = start_cost;
+    result.fit = again;
+    ++result.restarts;
   }
 
   // mu_s = mu_k: the fit on the physical constraint, a legitimate answer (no jump of the friction at a

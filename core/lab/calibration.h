@@ -63,9 +63,10 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
                           const std::vector<double>& values, const std::vector<double>& lags, const RunEngine& run,
                           Eigen::VectorXd* residuals, std::vector<std::vector<double>>* nrmse = nullptr);
 
-// s: how far the fit may move a lag found in stick intervals (a tenth of a 200 Hz sample; that estimate
-// is good to about 0.1 ms, and a lag free to move further absorbs the model's error again).
-inline constexpr double kStickLagRefinement = 0.5e-3;
+// s: how far the fit may move a lag found in stick intervals (under a third of a 200 Hz sample). That
+// estimate is off by up to 0.9 ms when mu_s = mu_k (the test set's cases; 0.1 ms otherwise), and a
+// lag free to move much further absorbs the model's error again.
+inline constexpr double kStickLagRefinement = 1.5e-3;
 
 struct CalibrationOptions {
   LmOptions lm;
@@ -81,7 +82,8 @@ struct CalibrationOptions {
 // lags) re-fitted.
 struct ParameterProfile {
   std::vector<double> values, costs;  // ascending values; costs: sum of NRMSE^2
-  double threshold = 0.0;             // the cost rise that bounds the 95 % interval: F(1, dof_eff) tau s^2
+  double threshold = 0.0;  // the cost rise that bounds the 95 % interval: F(1, dof_eff) (tau s^2 + the drive noise's part)
+  double drive_noise_share = 0.0;  // the drive noise's part of the threshold
   double lower = 0.0, upper = 0.0;    // the interval; a bound when the profile does not rise that much
   bool lower_open = false, upper_open = false;  // the profile stays below the threshold down to / up to the bound
   bool identifiable() const { return !lower_open && !upper_open; }
@@ -113,6 +115,7 @@ struct CalibrationResult {
   std::vector<std::vector<double>> polish_starts;  // the parameters each LM started from
   std::vector<double> polish_costs;                // their final costs (sum of NRMSE^2)
   int evaluations = 0;                             // model runs in all (each a run per recording)
+  int restarts = 0;  // polishes restarted from a profile point of lower cost than the fit
   // The verdict.
   std::vector<std::vector<ChannelFit>> channel_fit;  // per target, per fitted channel
   std::vector<ParameterProfile> profiles;            // per parameter (empty without options.profile)

@@ -49,6 +49,7 @@ ProfileSide ProfileOneSide(const LeastSquaresProblem& problem, const Eigen::Vect
       side.open = false;
       break;
     }
+    if (fit.cost_final < side.best_cost) side.best_cost = fit.cost_final, side.best = fit.p;
     const double rise = std::max(0.0, fit.cost_final - optimum_cost);
     side.values.push_back(value);
     side.costs.push_back(fit.cost_final);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <vector>
 
 #include "core/lab/levenberg_marquardt.h"
@@ -18,6 +19,8 @@ struct ProfileSide {
   double end = 0.0;     // the interval's end on this side
   bool open = false;    // the cost stays below optimum + threshold up to the bound
   int evaluations = 0;  // residual evaluations
+  Eigen::VectorXd best;  // the re-fitted unknowns at the side's lowest cost (empty without a point)
+  double best_cost = INFINITY;
 };
 
 // `direction` +1 or -1; `first_step` > 0 in the parameter's units (the steps grow by 3 from it).
