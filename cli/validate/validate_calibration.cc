@@ -238,6 +238,9 @@ CalibrationOutput RunCalibration(CalibrationSetup setup) {
   j["noise_factor"] = options.noise_factor;
   j["autocorrelation_time"] = result.autocorrelation_time;
   j["restarts"] = result.restarts;
+  // Where the model runs went: the rest are the analysis (profiles, noise test, restarts).
+  j["evaluations_by_stage"] = {{"global_stage", result.evaluations_design}, {"polish", result.evaluations_polish},
+                               {"analysis", result.evaluations - result.evaluations_design - result.evaluations_polish}};
   j["stop_reason"] = result.fit.stop_reason;
   j["wall_time_s"] = wall_time;
 

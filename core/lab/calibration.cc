@@ -366,6 +366,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     if (problem.residuals(trials[i], &ri)) costs[i] = ri.squaredNorm();
   });
   result.design_points = points;
+  result.evaluations_design = evaluations;
   result.design_admissible = static_cast<int>(std::count_if(costs.begin(), costs.end(), [](double c) { return std::isfinite(c); }));
   trials.push_back(search_start);
   costs.push_back(start_cost);
@@ -389,6 +390,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     result.polish_costs.push_back(fits[i].cost_final);
     if (fits[i].cost_final < fits[best].cost_final) best = i;
   }
+  result.evaluations_polish = evaluations - result.evaluations_design;
   result.fit = fits[best];
   result.fit.cost_initial = start_cost;  // "before": at the scenario's values
   // The analysis of the fit; a profile that finds a lower cost than the fit's (the others re-fitted

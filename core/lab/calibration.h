@@ -115,6 +115,7 @@ struct CalibrationResult {
   std::vector<std::vector<double>> polish_starts;  // the parameters each LM started from
   std::vector<double> polish_costs;                // their final costs (sum of NRMSE^2)
   int evaluations = 0;                             // model runs in all (each a run per recording)
+  int evaluations_design = 0, evaluations_polish = 0;  // of `evaluations`: the global stage's, the first polish's
   int restarts = 0;  // polishes restarted from a profile point of lower cost than the fit
   // The verdict.
   std::vector<std::vector<ChannelFit>> channel_fit;  // per target, per fitted channel
