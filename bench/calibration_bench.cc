@@ -1,7 +1,8 @@
 // The calibration's cost (issue 14, docs/lab-data.md): mu_s, mu_k and the damping ratio of the study's
 // body fitted with the coupled engine to one synthetic 20 s free recording at 200 Hz (the lag
 // estimated and fitted, the global stage, the LM polish, the profiles and the verdict), starting 20 %
-// above the truth. The target: under 10 s on this 2-core machine. Wall time (the stages run on every
+// above the truth. The target: under 10 s on this 2-core machine (README, "Speed": 34 s at a load
+// average of 9-10 on 2026-12-23, 2,154 model runs, most in the profiles). Wall time (the stages run on every
 // core):
 //   build/bench/calibration_bench --benchmark_filter=Calibrate
 #include <benchmark/benchmark.h>

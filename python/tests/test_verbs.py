@@ -64,6 +64,18 @@ def test_validate_returns_the_commands_validation_json(tmp_path):
     assert same_report(strip(report), written, [tmp_path / "cli", tmp_path / "python"])
 
 
+def test_validate_with_calibration_returns_a_verdict_that_is_not_converged(tmp_path):
+    # The README's calibration without bounds on the damping ratio: its default range (0.02 +- 50 %)
+    # ends at the truth, 0.03, so the command exits 1 with "on a bound"; Python returns the report.
+    report = slidelab.validate(FREE, "data/examples/free_lab.csv", engines=["coupled"], out=tmp_path,
+                               calibrate=["interface.friction.static", "interface.friction.kinetic",
+                                          "body.damping.ratio"])
+    calibration = report["calibration"]
+    assert calibration["verdict"] == "on a bound"
+    assert not calibration["converged"]
+    assert calibration["parameters"][2]["on_bound"]
+
+
 def test_render_writes_the_commands_still(tmp_path):
     results = slidelab.run(FREE, ["coupled"])
     png = slidelab.render(results[0], tmp_path / "still.png", still=10.3, size=(320, 180), msaa=1)
