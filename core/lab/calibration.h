@@ -4,7 +4,11 @@
 // loader rule still applies), the model is driven by each recording's processed table motion; a
 // global stage (a Latin hypercube over the bounds, the lags held at their model-free estimates) picks
 // the best few starts, and a bounded robust Levenberg-Marquardt (levenberg_marquardt.h) polishes each,
-// the lags fitted with the parameters, over the chosen channels of all recordings together.
+// the lags fitted with the parameters, over the chosen channels of all recordings together. With mu_s
+// and mu_k both fitted, the search moves mu_k and the excess mu_s - mu_k >= 0 (mu_s = mu_k is the
+// physical constraint, a legitimate fit, not a bound). Profiles give the intervals (their threshold
+// widened for correlated residuals and the drive's noise) and restart the polish when they find a
+// lower cost.
 
 #include <cstdint>
 #include <functional>
