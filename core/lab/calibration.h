@@ -4,7 +4,11 @@
 // loader rule still applies), the model is driven by each recording's processed table motion; a
 // global stage (a Latin hypercube over the bounds, the lags held at their model-free estimates) picks
 // the best few starts, and a bounded robust Levenberg-Marquardt (levenberg_marquardt.h) polishes each,
-// the lags fitted with the parameters, over the chosen channels of all recordings together.
+// the lags fitted with the parameters, over the chosen channels of all recordings together. With mu_s
+// and mu_k both fitted, the search moves mu_k and the excess mu_s - mu_k >= 0 (mu_s = mu_k is the
+// physical constraint, a legitimate fit, not a bound). Profiles give the intervals (their threshold
+// widened for correlated residuals and the drive's noise) and restart the polish when they find a
+// lower cost.
 
 #include <cstdint>
 #include <functional>
@@ -63,9 +67,10 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
                           const std::vector<double>& values, const std::vector<double>& lags, const RunEngine& run,
                           Eigen::VectorXd* residuals, std::vector<std::vector<double>>* nrmse = nullptr);
 
-// s: how far the fit may move a lag found in stick intervals (a tenth of a 200 Hz sample; that estimate
-// is good to about 0.1 ms, and a lag free to move further absorbs the model's error again).
-inline constexpr double kStickLagRefinement = 0.5e-3;
+// s: how far the fit may move a lag found in stick intervals (under a third of a 200 Hz sample). That
+// estimate is off by up to 0.9 ms when mu_s = mu_k (the test set's cases; 0.1 ms otherwise), and a
+// lag free to move much further absorbs the model's error again.
+inline constexpr double kStickLagRefinement = 1.5e-3;
 
 struct CalibrationOptions {
   LmOptions lm;
@@ -81,7 +86,8 @@ struct CalibrationOptions {
 // lags) re-fitted.
 struct ParameterProfile {
   std::vector<double> values, costs;  // ascending values; costs: sum of NRMSE^2
-  double threshold = 0.0;             // the cost rise that bounds the 95 % interval
+  double threshold = 0.0;  // the cost rise that bounds the 95 % interval: F(1, dof_eff) (tau s^2 + the drive noise's part)
+  double drive_noise_share = 0.0;  // the drive noise's part of the threshold
   double lower = 0.0, upper = 0.0;    // the interval; a bound when the profile does not rise that much
   bool lower_open = false, upper_open = false;  // the profile stays below the threshold down to / up to the bound
   bool identifiable() const { return !lower_open && !upper_open; }
@@ -97,6 +103,7 @@ struct ChannelFit {
   double residual_rms = 0.0;  // SI unit: rms(computed - measured)
   double residual_robust_rms = 0.0;  // SI unit: 1.4826 median |computed - measured|
   bool explained = false;     // residual_robust_rms <= noise_factor * expected
+  double autocorrelation_time = 1.0;  // rows: the residual's integrated autocorrelation time (residual_correlation.h)
 };
 
 struct CalibrationResult {
@@ -112,11 +119,15 @@ struct CalibrationResult {
   std::vector<std::vector<double>> polish_starts;  // the parameters each LM started from
   std::vector<double> polish_costs;                // their final costs (sum of NRMSE^2)
   int evaluations = 0;                             // model runs in all (each a run per recording)
+  int evaluations_design = 0, evaluations_polish = 0;  // of `evaluations`: the global stage's, the first polish's
+  int restarts = 0;  // polishes restarted from a profile point of lower cost than the fit
   // The verdict.
   std::vector<std::vector<ChannelFit>> channel_fit;  // per target, per fitted channel
   std::vector<ParameterProfile> profiles;            // per parameter (empty without options.profile)
   Eigen::MatrixXd correlation;                       // of the parameters, from the covariance at the fit
-  std::vector<bool> on_bound;                        // per parameter: within 1e-6 of the range of a bound
+  std::vector<bool> on_bound;                        // per parameter: within 1e-6 of the range of a search bound
+  std::vector<bool> at_constraint;  // per parameter: mu_s and mu_k when the fit has mu_s = mu_k (not a bound)
+  double autocorrelation_time = 1.0;  // rows: the residuals' pooled one, which widens the profile threshold
   bool explains_data = false;                        // every channel explained
   std::string verdict;  // "converged", "not converged", "not identifiable", "on a bound"
   std::string verdict_reason;
