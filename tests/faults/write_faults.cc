@@ -1,6 +1,8 @@
 // An LD_PRELOAD shim that makes one of slidelab's output calls fail, for tests/faults/writer_faults_test.
-// It counts the calls to write() on regular files, fsync(), ftruncate() and rename(), in the order the
-// process makes them, and at call number SLIDELAB_FAULT_AT (from 1) does what SLIDELAB_FAULT_MODE says:
+// It counts the calls to write(), pwrite() and writev() on regular files, fsync(), fdatasync(),
+// ftruncate(), rename() and renameat(), in the order the process makes them (slidelab's writers use
+// write, fsync, ftruncate and rename today; the others are counted so a writer moved to them stays
+// under test), and at call number SLIDELAB_FAULT_AT (from 1) does what SLIDELAB_FAULT_MODE says:
 //   fail   that one call fails with ENOSPC (the calls after it work: a transient fault);
 //   full   the disk fills there: a write is short (half its bytes), and every write and fsync after
 //          it fails with ENOSPC (renames still work, as on a real full disk);
@@ -10,6 +12,7 @@
 #include <dlfcn.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -111,6 +114,57 @@ ssize_t write(int fd, const void* data, size_t size) {
       return -1;
   }
   return -1;
+}
+
+ssize_t pwrite(int fd, const void* data, size_t size, off_t offset) {
+  static const auto real = Real<ssize_t (*)(int, const void*, size_t, off_t)>("pwrite");
+  if (!IsRegularFile(fd)) return real(fd, data, size, offset);
+  switch (Next(Call::kWrite)) {
+    case Verdict::kPass:
+      return real(fd, data, size, offset);
+    case Verdict::kShort:
+      if (size >= 2) return real(fd, data, size / 2, offset);
+      [[fallthrough]];
+    case Verdict::kFail:
+      errno = ENOSPC;
+      return -1;
+  }
+  return -1;
+}
+
+// A short writev writes the first buffer only (or fails when there is one).
+ssize_t writev(int fd, const struct iovec* buffers, int count) {
+  static const auto real = Real<ssize_t (*)(int, const struct iovec*, int)>("writev");
+  if (!IsRegularFile(fd)) return real(fd, buffers, count);
+  switch (Next(Call::kWrite)) {
+    case Verdict::kPass:
+      return real(fd, buffers, count);
+    case Verdict::kShort:
+      if (count >= 2) return real(fd, buffers, 1);
+      [[fallthrough]];
+    case Verdict::kFail:
+      errno = ENOSPC;
+      return -1;
+  }
+  return -1;
+}
+
+int fdatasync(int fd) {
+  static const auto real = Real<int (*)(int)>("fdatasync");
+  if (Next(Call::kSync) != Verdict::kPass) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return real(fd);
+}
+
+int renameat(int from_dir, const char* from, int to_dir, const char* to) {
+  static const auto real = Real<int (*)(int, const char*, int, const char*)>("renameat");
+  if (Next(Call::kRename) != Verdict::kPass) {
+    errno = EIO;
+    return -1;
+  }
+  return real(from_dir, from, to_dir, to);
 }
 
 int fsync(int fd) {

@@ -148,9 +148,20 @@ TEST_F(WriterFaults, AFailingOrShortWriteFsyncOrRenameLeavesOnlyWholePairsAndSay
       EXPECT_TRUE(SaysTheOsReason(run.output)) << context << "\n" << run.output;
       const std::set<std::string> renewed = ExpectWholePairs(out, context);
       // One call failing costs one engine's pair at most: the other engine still ran and wrote.
-      if (mode == std::string("fail")) EXPECT_EQ(renewed.size(), 1u) << context << "\n" << run.output;
+      if (mode == std::string("fail")) {
+        EXPECT_EQ(renewed.size(), 1u) << context << "\n" << run.output;
+      }
       EXPECT_TRUE(Temporaries(out).empty()) << context << ": " << Temporaries(out).front();
     }
+    // A fault planned past the last call never hits: exit 0 and both pairs new and whole, so the
+    // loop above covered every call the run makes.
+    Reset(out);
+    const std::string context = mode + std::string(" past the last call");
+    const CommandResult clean = RunWithShim("SLIDELAB_FAULT_MODE=" + mode + " SLIDELAB_FAULT_AT=" + std::to_string(calls + 1),
+                                            RunArgs(out.string(), true), (dir_ / "fault.log").string());
+    EXPECT_EQ(clean.exit_code, 0) << context << "\n" << clean.output;
+    EXPECT_EQ(ExpectWholePairs(out, context).size(), kEngines.size()) << context;
+    EXPECT_TRUE(Temporaries(out).empty()) << context;
   }
 }
 
@@ -229,7 +240,9 @@ TEST_F(WriterFaults, ABatchWhoseWritesFailNeverKeepsATornOrGluedRow) {
       const CommandResult run = RunWithShim("SLIDELAB_FAULT_MODE=" + mode + " SLIDELAB_FAULT_AT=" + std::to_string(n),
                                             args, (dir_ / "fault.log").string());
       EXPECT_NE(run.exit_code, 0) << context << "\n" << run.output;
-      if (mode != std::string("crash")) EXPECT_TRUE(SaysTheOsReason(run.output)) << context << "\n" << run.output;
+      if (mode != std::string("crash")) {
+        EXPECT_TRUE(SaysTheOsReason(run.output)) << context << "\n" << run.output;
+      }
       const std::string text = ReadText((out / "results.csv").string());
       std::istringstream lines(text);
       std::string line;
@@ -252,6 +265,22 @@ TEST_F(WriterFaults, ABatchWhoseWritesFailNeverKeepsATornOrGluedRow) {
       EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()), keys) << context;
       EXPECT_EQ(seen.size(), keys.size()) << context << ": a case written twice";
     }
+    // Planned past the last call, the fault never hits: the batch exits 0 with every case once.
+    fs::remove_all(out);
+    const CommandResult clean = RunWithShim("SLIDELAB_FAULT_MODE=" + mode + " SLIDELAB_FAULT_AT=" + std::to_string(calls + 1),
+                                            args, (dir_ / "fault.log").string());
+    EXPECT_EQ(clean.exit_code, 0) << mode << " past the last call\n" << clean.output;
+    std::istringstream rows(ReadText((out / "results.csv").string()));
+    std::string line;
+    std::getline(rows, line);
+    std::multiset<std::string> seen;
+    while (std::getline(rows, line)) {
+      const std::vector<std::string> cells = SplitCsvLine(line);
+      ASSERT_EQ(cells.size(), columns) << mode << " past the last call: " << line;
+      seen.insert(cells[0] + "\t" + cells[3]);
+    }
+    EXPECT_EQ(seen, std::multiset<std::string>(keys.begin(), keys.end())) << mode << " past the last call";
+    EXPECT_TRUE(Temporaries(out).empty()) << mode << " past the last call";
   }
 }
 
