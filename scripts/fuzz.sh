@@ -25,13 +25,17 @@ while [ $# -gt 0 ]; do
 done
 case "$seconds" in ''|*[!0-9]*) echo "fuzz.sh: --seconds takes a whole number of seconds (got '$seconds')" >&2; exit 2 ;; esac
 
+# ccache, when installed, keeps the instrumented objects between runs (CI's fresh clone rebuilds them).
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # RelWithDebInfo at -O1 and with assertions on: sanitizer reports with lines, and checks kept. No
 # tests, benchmarks, Python, render or physics engines: the readers do not use them (an engine left
 # out keeps its engines.<name> section, so scenarios read as in a full build).
 cmake -S . -B build-fuzz -DSLIDELAB_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DSLIDELAB_BUILD_TESTS=OFF -DSLIDELAB_BUILD_BENCHMARKS=OFF \
   -DSLIDELAB_WITH_PYTHON=OFF -DSLIDELAB_WITH_RENDER=OFF -DSLIDELAB_WITH_BULLET=OFF -DSLIDELAB_WITH_ODE=OFF \
-  -DSLIDELAB_WITH_MUJOCO=OFF >/dev/null
+  -DSLIDELAB_WITH_MUJOCO=OFF -DSLIDELAB_WITH_SIMBODY=OFF -DSLIDELAB_WITH_DART=OFF \
+  ${launcher[@]+"${launcher[@]}"} >/dev/null
 cmake --build build-fuzz --target fuzz -j"$(nproc)"
 [ "$build_only" -eq 1 ] && exit 0
 
