@@ -137,6 +137,31 @@ TEST(YamlDocument, NestingDeeperThanTheParserAllowsIsNamed) {
   EXPECT_NE(error.find(" levels deep (a scenario nests 4)"), std::string::npos) << error;
 }
 
+// Found by fuzz_scenario: an alias inside its own anchor is a value that holds itself; the check
+// followed it without end, copying a longer path each level (past libFuzzer's 10 s and 2 GB).
+TEST(YamlDocument, AnAliasInsideItsOwnAnchorIsRefusedAtItsLine) {
+  // Line 9 holds the anchor `&n`, where yaml-cpp marks the value the alias repeats.
+  const std::string error = LoadError(kBlock + std::string("compare:\n  tolerances:\n    newmark: &n\n      rms_base_acc: 1.0\n      again: *n\n"));
+  EXPECT_EQ(error.rfind("s.yaml:9: compare.tolerances.newmark.again.again.again.", 0), 0u) << error;
+  EXPECT_NE(error.find("...: values nest at most 64 levels deep (a scenario nests 4) (got deeper: a value inside itself? "
+                       "(an alias inside its own anchor))"), std::string::npos) << error;
+}
+
+// An alias repeated inside aliases is read in full by the check, each repetition of its text
+// counted: a long text repeated by aliases is refused by its characters, not read each time.
+TEST(YamlDocument, AliasesRepeatingALongTextAreBoundedByTheirCharacters) {
+  std::string text = kBlock + std::string("x0: &a0 ") + std::string(2000, 'v') + "\n";
+  for (int level = 1; level <= 4; ++level) {
+    const std::string previous = "*a" + std::to_string(level - 1);
+    text += "x" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 20; ++i) text += (i ? ", " : "") + previous;
+    text += "]\n";
+  }
+  // 20^4 = 160,000 repetitions of a 2,000-character value: 3.2e8 characters, 1.6e5 values.
+  EXPECT_EQ(LoadError(text), "s.yaml: holds more than 16000000 characters of keys and values (aliases inside aliases?); a "
+                             "scenario has a few thousand");
+}
+
 // A name with a newline or a NUL named every output one file; 300 characters failed at the write.
 TEST(Names, ANameIsAShortWordOfLettersDigitsAndUnderscoresDashesDots) {
   const std::string rule =
