@@ -198,6 +198,14 @@ Json ParseResultJson(const std::string& json_path, std::string* text) {
   } catch (const nlohmann::json::parse_error& error) {
     const std::size_t at = error.byte > 0 ? error.byte - 1 : 0;
     throw InputError(json_path + ":" + LineColumn(*text, at) + ": not valid JSON (" + error.what() + ")");
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number past a double's range (1e400): nlohmann names it, without its place; found at its text.
+    const std::string what = error.what();
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    const std::size_t at = open != std::string::npos && close > open ? text->find(what.substr(open + 1, close - open - 1))
+                                                                      : std::string::npos;
+    throw InputError(json_path + ":" + (at == std::string::npos ? std::string("1:1") : LineColumn(*text, at)) +
+                     ": not valid JSON (" + what + ")");
   }
   if (!j.is_object()) throw InputError(json_path + ":1:1: a result JSON must be an object of keys (engine, csv, scenario, ...)");
   return j;

@@ -98,6 +98,26 @@ TEST(ResultReader, MalformedJsonNamesLineAndColumn) {
   }
 }
 
+// Found by fuzz_result: a number past a double's range made nlohmann throw out_of_range, which no
+// reader caught (std::terminate in the fuzzer; "compare" and "render" would exit 4, not 2).
+TEST(ResultReader, ANumberPastADoublesRangeIsBadInputAtItsLine) {
+  const fs::path dir = TempDir("huge_number");
+  WriteText(dir / "x.coupled.json", "{\n  \"engine\": \"coupled\",\n  \"energy\": 5.4e16718\n}\n");
+  for (const bool summary : {true, false}) {
+    try {
+      if (summary) {
+        ReadSummary((dir / "x.coupled.json").string());
+      } else {
+        ReadResult((dir / "x.coupled.json").string(), ScenarioSections());
+      }
+      FAIL() << "no InputError";
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), ::testing::HasSubstr("x.coupled.json:3:13: not valid JSON ("));
+      EXPECT_THAT(error.what(), ::testing::HasSubstr("number overflow parsing '5.4e16718'"));
+    }
+  }
+}
+
 TEST(ResultReader, MissingKeyIsNamed) {
   const fs::path dir = TempDir("missing_key");
   WriteText(dir / "x.coupled.json", "{\"engine\": \"coupled\", \"scenario\": {}}\n");
