@@ -128,6 +128,9 @@ TEST_F(Validate, BadRecordingsExitTwoAndWriteNothing) {
        "units.sliding_disp: names a channel the CSV lacks"},
       {"plate_beyond_body", "time,table_acc,plate4_acc\n0,0,0\n0.005,0,0\n0.01,0,0\n", "",
        "channel 'plate4_acc' (column 'plate4_acc') is not an output of"},
+      // Issue 17: three rows spanning 2e7 s ran for minutes; the steps are bounded before the run.
+      {"span_2e7", header + "0,0,0\n1e7,1,0\n2e7,0,0\n", "",
+       "over the 2e+07 s of motion and tail; at most 1e+08 (limits.max_steps raises it)"},
   };
   for (const auto& c : cases) {
     const fs::path csv = dir_ / (std::string(c.name) + ".csv");
