@@ -134,6 +134,11 @@ struct Simulation {
   // exact: phases in closed form, events located; slammer: SLAMMER's own steps at the record's dt,
   // for users who must match its numbers (docs/formulations.md).
   IntegrationScheme scheme = IntegrationScheme::kExact;
+  // Not a scenario key: set in code by a caller that reads only the channels on the rows (the
+  // calibration's model runs). The native exact engines then skip what only the peaks between rows
+  // and the energy columns need (those columns are 0, between_rows holds only sliding_disp's slip
+  // ends); the channels are the same numbers. Other engines ignore it.
+  bool channels_only = false;
 };
 
 // A value of an extension section key (engines.<name>.*, compare.*): see scenario_sections.h.

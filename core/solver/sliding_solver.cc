@@ -149,6 +149,7 @@ void Solver::Inspect(PhaseState* state, Look* look) {
     double shear = 0.0, power = 0.0, power_rate = 0.0;
     for (int i = 0; i < n_; ++i) {
       shear += stiffness_sum_[i] * u[i] + damping_sum_[i] * v[i];
+      if (settings_.channels_only) continue;  // the damping power is the energies' only
       double cv = 0.0;
       for (int k = 0; k < n_; ++k) cv += c[i + k * n_] * v[k];
       power += v[i] * cv;
@@ -158,7 +159,11 @@ void Solver::Inspect(PhaseState* state, Look* look) {
     look->damping_power = power;
     look->damping_power_rate = power_rate;
   }
-  if (stick) {
+  if (stick && settings_.channels_only) {
+    look->friction = phases_.RequiredFriction(state);
+    look->sliding_acc = 0.0;
+    return;  // the rest is for the energies and the peaks
+  } else if (stick) {
     look->friction = phases_.RequiredFriction(state);
     look->friction_rate = phases_.RequiredFrictionRate(state);
     look->sliding_acc = 0.0;
@@ -168,7 +173,7 @@ void Solver::Inspect(PhaseState* state, Look* look) {
     look->friction = phases_.slip_force();
     look->sliding_acc = phases_.SlidingAcceleration(state);
   }
-  InspectPeakChannels(table, stick, look);
+  if (!settings_.channels_only) InspectPeakChannels(table, stick, look);
 }
 
 // The peak channels at time t inside the current step, into probe_look_, for a turn of `channel`:
@@ -283,7 +288,7 @@ void Solver::Commit(PhaseState* to) {
   Inspect(to, &next_look_);
   const double h = to->t - state_.t;
   const Phase phase = phases_.phase();
-  if (h > 0.0) {
+  if (h > 0.0 && !settings_.channels_only) {
     TrackPeaks(to->t);
     energy_damping_ += HermiteIntegral(look_.damping_power, look_.damping_power_rate, next_look_.damping_power,
                                        next_look_.damping_power_rate, h);
@@ -366,7 +371,7 @@ void Solver::StepSlipIntegrator(double t_end) {
   Inspect(&state_, &look_);
   CheckFinite(state_);
   // The velocity-dependent slip is not in closed form: its peaks are sampled at the integrator's steps.
-  RecordPeakChannels(state_.t, look_);
+  if (!settings_.channels_only) RecordPeakChannels(state_.t, look_);
   end_value_ = look_.peak_value;
   end_rate_ = look_.peak_rate;
   have_end_ = true;
@@ -421,9 +426,13 @@ void Solver::AppendRow() {
   r[layout_.base_shear] = look.shear;
   r[layout_.rod_stress] = problem_.body.rod_stress_per_moment * moment;
   r[layout_.sticking] = phases_.phase() == Phase::kStick ? 1.0 : 0.0;
-  WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
-                               energy_friction_, gravity},
-                     r);
+  if (settings_.channels_only) {
+    WriteEnergyColumns(layout_, {}, r);  // not integrated: zeros
+  } else {
+    WriteEnergyColumns(layout_, {energy_input_, kinetic, initial_kinetic_, strain, initial_strain_, energy_damping_,
+                                 energy_friction_, gravity},
+                       r);
+  }
   rows_.Append(r);
 }
 

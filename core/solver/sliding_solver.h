@@ -31,6 +31,9 @@ struct SolverSettings {
   double max_step = 0.0;     // s, cap on the internal step (0: chosen from the body and the motion)
   double event_time_tolerance = 1e-12;  // s, how closely a switch is located
   RunProgress* progress = nullptr;       // told the time of every output row, when given
+  // Rows of the channels only (Simulation::channels_only): no peaks between rows, no energy
+  // integrals (the energy columns are 0). The state, the switches and the channels are unchanged.
+  bool channels_only = false;
 };
 
 struct SolverStats {

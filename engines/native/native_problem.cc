@@ -39,6 +39,7 @@ SolverSettings NativeSettings(const Scenario& scenario, const BodyModel& body) {
   settings.tolerance = scenario.simulation.tolerance;
   settings.end_time = scenario.excitation.end_time();
   settings.max_step = AutomaticMaxStep(body, scenario.excitation);
+  settings.channels_only = scenario.simulation.channels_only;
   // The work, bounded before the run (run_limits.h): the solver's step is the output step cut into
   // whole substeps no longer than max_step.
   const double substeps = std::max(1.0, std::ceil(settings.output_dt / settings.max_step - 1e-9));
