@@ -1,8 +1,10 @@
 #include "core/lab/levenberg_marquardt.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace slidelab {
@@ -63,20 +65,38 @@ LmResult MinimizeRobustLeastSquares(const LeastSquaresProblem& problem, const Ei
   double lambda = 1e-3;
   Eigen::MatrixXd jacobian(r.size(), n);
 
-  // Forward differences, backward where the forward point is out of bounds or refused.
-  auto compute_jacobian = [&] {
+  // Forward differences, backward where the forward point is out of bounds or refused; each column
+  // on its own (options.jacobian_threads share them).
+  auto jacobian_column = [&](Eigen::Index j, int* evaluations) {
     Eigen::VectorXd q, rq;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double h = options.relative_step * problem.scale[j];
-      jacobian.col(j).setZero();
-      for (double sign : {1.0, -1.0}) {
-        q = p;
-        q[j] += sign * h;
-        if (q[j] < problem.lower[j] || q[j] > problem.upper[j] || !evaluate(q, &rq)) continue;
-        jacobian.col(j) = (rq - r) / (sign * h);
-        break;
-      }
+    const double h = options.relative_step * problem.scale[j];
+    jacobian.col(j).setZero();
+    for (double sign : {1.0, -1.0}) {
+      q = p;
+      q[j] += sign * h;
+      if (q[j] < problem.lower[j] || q[j] > problem.upper[j]) continue;
+      ++*evaluations;
+      if (!problem.residuals(q, &rq)) continue;
+      jacobian.col(j) = (rq - r) / (sign * h);
+      break;
     }
+  };
+  auto compute_jacobian = [&] {
+    const unsigned threads = std::min<unsigned>(std::max(1u, options.jacobian_threads), static_cast<unsigned>(n));
+    std::vector<int> evaluations(static_cast<std::size_t>(n), 0);
+    if (threads <= 1) {
+      for (Eigen::Index j = 0; j < n; ++j) jacobian_column(j, &evaluations[j]);
+    } else {
+      std::atomic<Eigen::Index> next{0};
+      auto work = [&] {
+        for (Eigen::Index j = next++; j < n; j = next++) jacobian_column(j, &evaluations[j]);
+      };
+      std::vector<std::thread> pool;
+      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+      work();
+      for (auto& thread : pool) thread.join();
+    }
+    for (int e : evaluations) result.evaluations += e;
   };
 
   for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations) {

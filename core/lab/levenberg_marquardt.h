@@ -25,6 +25,9 @@ struct LmOptions {
   double relative_step = 1e-4;    // finite-difference step, times scale
   double cost_tolerance = 1e-9;   // stop when an accepted step lowers the cost by less than this fraction
   double step_tolerance = 1e-7;   // stop when every |step| / scale is below this
+  // The Jacobian's columns on this many threads (the residual function must then be thread-safe):
+  // for an LM that runs alone; the same numbers as on one.
+  unsigned jacobian_threads = 1;
 };
 
 struct LmResult {

@@ -56,5 +56,21 @@ TEST(LevenbergMarquardt, StaysWithinBounds) {
   EXPECT_THROW(MinimizeRobustLeastSquares(problem.Make(0.5), Eigen::Vector2d(1.0, 0.6)), std::invalid_argument);
 }
 
+TEST(LevenbergMarquardt, JacobianOnThreadsGivesTheSameFit) {
+  // The columns are independent evaluations: on two threads the fit is the one-thread fit, bit for
+  // bit (tolerance 0), with the same number of evaluations.
+  const DecayProblem problem;
+  const LmResult one = MinimizeRobustLeastSquares(problem.Make(5.0), Eigen::Vector2d(1.0, 0.2));
+  LmOptions threaded;
+  threaded.jacobian_threads = 2;
+  const LmResult two = MinimizeRobustLeastSquares(problem.Make(5.0), Eigen::Vector2d(1.0, 0.2), threaded);
+  EXPECT_EQ(one.p, two.p);
+  EXPECT_EQ(one.covariance, two.covariance);
+  EXPECT_EQ(one.cost_final, two.cost_final);
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  EXPECT_EQ(one.iterations, two.iterations);
+  EXPECT_GT(one.iterations, 1);
+}
+
 }  // namespace
 }  // namespace slidelab
