@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -116,6 +117,7 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
       // Output 5 times finer than the recording, so that the lag's interpolation of the exact solution
       // between rows stays smooth enough for the finite-difference Jacobian.
       driven.simulation.output_dt = target.processed->recording->dt / 5.0;
+      driven.simulation.channels_only = true;  // the fit reads the rows' channels, no peaks or energies
       result = run(driven);
     } catch (const InputError&) {
       return false;  // a loader rule refuses these values (e.g. mu_k > mu_s)
@@ -172,7 +174,7 @@ constexpr int kDriveNoiseDraws = 8;
 std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<CalibrationTarget>& targets,
                                                     const std::vector<CalibrationParameter>& parameters,
                                                     const std::vector<double>& values, const std::vector<double>& lags,
-                                                    const RunEngine& run, std::uint32_t seed,
+                                                    const RunEngine& run, std::uint32_t seed, unsigned threads,
                                                     std::vector<std::vector<double>>* draws) {
   std::vector<std::vector<double>> out;
   std::mt19937 random(seed);
@@ -186,13 +188,30 @@ std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<Calibratio
     const int window = static_cast<int>(std::lround(0.5 / dt));
     const double sigma = EstimateWhiteNoise(processed.recording->channel("table_acc").values, window);
     const Scenario scenario = ScenarioWithValues(target, parameters, values);
-    const Result clean = run(DriveWithRecording(scenario, processed));
+    Scenario channels = scenario;
+    channels.simulation.channels_only = true;  // the rows' channels are all this reads
+    // The drives drawn in order (the seed fixes them), then the clean run and the shaken ones in parallel.
+    std::vector<ProcessedRecording> noisy(kDraws, processed);
+    for (ProcessedRecording& drive : noisy) {
+      for (double& a : drive.table_acc) a += sigma * unit(random);
+    }
+    std::vector<Result> runs(kDraws + 1);
+    std::vector<std::exception_ptr> failures(kDraws + 1);
+    ParallelFor(kDraws + 1, threads, [&](int i) {
+      try {
+        runs[i] = run(DriveWithRecording(channels, i == 0 ? processed : noisy[i - 1]));
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    });
+    for (const std::exception_ptr& failure : failures) {
+      if (failure) std::rethrow_exception(failure);
+    }
+    const Result& clean = runs[0];
     std::vector<double> sum2(target.channels.size(), 0.0);
     std::size_t rows = processed.recording->time.size();
     for (int draw = 0; draw < kDraws; ++draw) {
-      ProcessedRecording noisy = processed;
-      for (double& a : noisy.table_acc) a += sigma * unit(random);
-      const Result shaken = run(DriveWithRecording(scenario, noisy));
+      const Result& shaken = runs[draw + 1];
       for (std::size_t c = 0; c < target.channels.size(); ++c) {
         const auto a = ChannelOnRecordingTimes(clean, target.channels[c], dt, rows, lags[t]);
         const auto b = ChannelOnRecordingTimes(shaken, target.channels[c], dt, rows, lags[t]);
@@ -380,9 +399,15 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
   }
 
   // Local polish: LM from each, the lags fitted with the parameters; the lowest cost wins.
+  // The cores the starts leave idle share each LM's Jacobian (the restart below runs alone).
+  const unsigned cores = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  LmOptions polish_options = options.lm;
+  polish_options.jacobian_threads = std::max<unsigned>(1, cores / std::max<std::size_t>(1, starts.size()));
+  LmOptions alone_options = options.lm;
+  alone_options.jacobian_threads = cores;
   std::vector<LmResult> fits(starts.size());
   ParallelFor(static_cast<int>(starts.size()), options.threads,
-              [&](int i) { fits[i] = MinimizeRobustLeastSquares(problem, starts[i], options.lm); });
+              [&](int i) { fits[i] = MinimizeRobustLeastSquares(problem, starts[i], polish_options); });
   std::size_t best = 0;
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const Eigen::VectorXd from = excess.ToNatural(starts[i]);
@@ -418,7 +443,8 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
     result.explains_data = true;
     std::vector<std::vector<double>> drive_noise, drive_draws;
     try {
-      drive_noise = DriveNoiseResponse(targets, parameters, result.fitted, result.lags, run, options.seed, &drive_draws);
+      drive_noise = DriveNoiseResponse(targets, parameters, result.fitted, result.lags, run, options.seed, options.threads,
+                                       &drive_draws);
     } catch (const std::exception&) {
       drive_noise.assign(targets.size(), std::vector<double>());
       drive_draws.clear();
@@ -519,7 +545,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationTarget>& targets, const
       if (side.best_cost < lowest) lowest = side.best_cost, better = side.best;
     }
     if (round >= kRestarts || better.size() == 0 || !(lowest < (1.0 - 1e-3) * result.fit.cost_final)) break;
-    LmResult again = MinimizeRobustLeastSquares(problem, excess.ToSearch(better), options.lm);
+    LmResult again = MinimizeRobustLeastSquares(problem, excess.ToSearch(better), alone_options);
     if (!(again.cost_final < result.fit.cost_final)) break;
     again.cost_initial = start_cost;
     result.fit = again;
