@@ -60,7 +60,9 @@ ProfileSide ProfileOneSide(const LeastSquaresProblem& problem, const Eigen::Vect
       side.end = previous_value + f * (value - previous_value);
       side.open = false;
     }
-    if (!side.open && rise >= 4.0 * threshold) break;
+    // The end is bracketed by this point and the previous one: points further out would only draw
+    // the profile (each a re-fit of the others), not move the interval.
+    if (!side.open) break;
     previous = fit.p;
     previous_value = value;
     previous_rise = rise;

@@ -2,7 +2,7 @@
 // The profile of one parameter of a least-squares fit (docs/lab-data.md, "Profiles and intervals"):
 // the parameter is held at values stepping away from the optimum on each side, the others re-fitted
 // by the same Levenberg-Marquardt at each point (warm-started from the previous one), until the cost
-// has risen well past the interval's threshold or the bound is reached. The interval's ends are where
+// rise crosses the interval's threshold or the bound is reached. The interval's ends are where
 // the cost rise crosses the threshold (sqrt of the rise interpolated linearly: exact for a quadratic).
 
 #include <Eigen/Dense>
