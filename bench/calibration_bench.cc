@@ -1,9 +1,10 @@
 // The calibration's cost (issue 14, docs/lab-data.md): mu_s, mu_k and the damping ratio of the study's
 // body fitted with the coupled engine to one synthetic 20 s free recording at 200 Hz (the lag
 // estimated and fitted, the global stage, the LM polish, the profiles and the verdict), starting 20 %
-// above the truth. The target: under 10 s on this 2-core machine (README, "Speed": 34 s at a load
-// average of 9-10 on 2026-12-23, 2,154 model runs, most in the profiles). Wall time (the stages run on every
-// core):
+// above the truth. The target: under 10 s on this 2-core machine (README, "Speed"): 9.6 s at a load
+// average of 6.4-6.7 on 2026-12-23, 1,801 model runs (18.1 s and 2,154 runs at load 5 before the
+// channels-only model runs and the profiles' earlier stop; 34 s at load 9-10). Wall time (the stages
+// run on every core); the counters give the model runs by stage:
 //   build/bench/calibration_bench --benchmark_filter=Calibrate
 #include <benchmark/benchmark.h>
 
@@ -49,13 +50,19 @@ void BM_CalibrateThreeParametersOnTwentySeconds(benchmark::State& state) {
   cli::CalibrationRequest request;
   request.parameters = "interface.friction.static,interface.friction.kinetic,body.damping.ratio";
   std::string verdict;
-  int evaluations = 0;
+  int evaluations = 0, design = 0, polish = 0, analysis = 0;
   for (auto _ : state) {
     const cli::CalibrationOutput out = cli::RunCalibration(cli::PrepareCalibration(request, {file}, start, scenarios, processed));
     verdict = out.verdict;
     evaluations = out.json["evaluations"].get<int>();
+    design = out.json["evaluations_by_stage"]["global_stage"].get<int>();
+    polish = out.json["evaluations_by_stage"]["polish"].get<int>();
+    analysis = out.json["evaluations_by_stage"]["analysis"].get<int>();
   }
   state.counters["model_runs"] = evaluations;
+  state.counters["global_stage"] = design;
+  state.counters["polish"] = polish;
+  state.counters["analysis"] = analysis;
   state.SetLabel(verdict);
 }
 BENCHMARK(BM_CalibrateThreeParametersOnTwentySeconds)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
