@@ -17,8 +17,8 @@
 #   analytic closed forms (used by the tests)
 
 slidelab_layer(NAME base FOLDER core/base
-  SOURCES atomic_file.cc child_process.cc content_hash.cc memory_reuse.cc progress_bar.cc run_progress.cc text_file.cc
-          text_split.cc
+  SOURCES atomic_file.cc child_process.cc content_hash.cc memory_reuse.cc parallel_for.cc progress_bar.cc run_progress.cc
+          text_file.cc text_split.cc
   DEPENDS Threads::Threads)
 slidelab_generated_header(slidelab_base ${CMAKE_CURRENT_SOURCE_DIR}/base/version.h.in core/base/version.h)
 

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/base/error.h"
+#include "core/base/parallel_for.h"
 #include "core/base/text_split.h"
 #include "core/io/scenario_json.h"
 #include "core/lab/calibration_profile.h"
@@ -148,20 +149,6 @@ bool CalibrationResiduals(const std::vector<CalibrationTarget>& targets, const s
 }
 
 namespace {
-
-// fn(0) ... fn(count - 1) on up to `threads` threads (0: every core); each call is independent.
-void ParallelFor(int count, unsigned threads, const std::function<void(int)>& fn) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max(count, 1)));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int i = next++; i < count; i = next++) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& thread : pool) thread.join();
-}
 
 // Seeded draws of a fresh drive noise (below): enough for the noise level and a variance of the
 // parameters (a chi-square of 8 degrees of freedom: the variance within a factor 2 at 90 %).

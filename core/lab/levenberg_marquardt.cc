@@ -1,11 +1,11 @@
 #include "core/lab/levenberg_marquardt.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 #include <vector>
+
+#include "core/base/parallel_for.h"
 
 namespace slidelab {
 
@@ -82,20 +82,9 @@ LmResult MinimizeRobustLeastSquares(const LeastSquaresProblem& problem, const Ei
     }
   };
   auto compute_jacobian = [&] {
-    const unsigned threads = std::min<unsigned>(std::max(1u, options.jacobian_threads), static_cast<unsigned>(n));
     std::vector<int> evaluations(static_cast<std::size_t>(n), 0);
-    if (threads <= 1) {
-      for (Eigen::Index j = 0; j < n; ++j) jacobian_column(j, &evaluations[j]);
-    } else {
-      std::atomic<Eigen::Index> next{0};
-      auto work = [&] {
-        for (Eigen::Index j = next++; j < n; j = next++) jacobian_column(j, &evaluations[j]);
-      };
-      std::vector<std::thread> pool;
-      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-      work();
-      for (auto& thread : pool) thread.join();
-    }
+    ParallelFor(static_cast<int>(n), std::max(1u, options.jacobian_threads),
+                [&](int j) { jacobian_column(j, &evaluations[static_cast<std::size_t>(j)]); });
     for (int e : evaluations) result.evaluations += e;
   };
 
