@@ -197,14 +197,15 @@ std::vector<std::vector<double>> DriveNoiseResponse(const std::vector<Calibratio
     const Result& clean = runs[0];
     std::vector<double> sum2(target.channels.size(), 0.0);
     std::size_t rows = processed.recording->time.size();
-    for (int draw = 0; draw < kDraws; ++draw) {
-      const Result& shaken = runs[draw + 1];
-      for (std::size_t c = 0; c < target.channels.size(); ++c) {
-        const auto a = ChannelOnRecordingTimes(clean, target.channels[c], dt, rows, lags[t]);
-        const auto b = ChannelOnRecordingTimes(shaken, target.channels[c], dt, rows, lags[t]);
-        double measured2 = 0.0;
-        for (double v : processed.find(target.channels[c])->values) measured2 += v * v;
-        const double norm = std::sqrt(std::max(measured2, 1e-300));
+    // Per channel (the clean run's channel and the measured norm once), then per draw: each draw's
+    // vector still holds the channels in order, as the residuals do.
+    for (std::size_t c = 0; c < target.channels.size(); ++c) {
+      const auto a = ChannelOnRecordingTimes(clean, target.channels[c], dt, rows, lags[t]);
+      double measured2 = 0.0;
+      for (double v : processed.find(target.channels[c])->values) measured2 += v * v;
+      const double norm = std::sqrt(std::max(measured2, 1e-300));
+      for (int draw = 0; draw < kDraws; ++draw) {
+        const auto b = ChannelOnRecordingTimes(runs[draw + 1], target.channels[c], dt, rows, lags[t]);
         for (std::size_t i = 0; i < rows; ++i) {
           sum2[c] += (a[i] - b[i]) * (a[i] - b[i]);
           (*draws)[draw].push_back((b[i] - a[i]) / norm);
