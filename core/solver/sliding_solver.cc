@@ -159,16 +159,14 @@ void Solver::Inspect(PhaseState* state, Look* look) {
     look->damping_power = power;
     look->damping_power_rate = power_rate;
   }
-  if (stick && settings_.channels_only) {
+  if (stick) {
     look->friction = phases_.RequiredFriction(state);
     look->sliding_acc = 0.0;
-    return;  // the rest is for the energies and the peaks
-  } else if (stick) {
-    look->friction = phases_.RequiredFriction(state);
-    look->friction_rate = phases_.RequiredFrictionRate(state);
-    look->sliding_acc = 0.0;
-    look->input_power = look->friction * table.v;
-    look->input_power_rate = look->friction_rate * table.v + look->friction * table.a;
+    if (!settings_.channels_only) {  // the friction's rate and the input power are the energies' only
+      look->friction_rate = phases_.RequiredFrictionRate(state);
+      look->input_power = look->friction * table.v;
+      look->input_power_rate = look->friction_rate * table.v + look->friction * table.a;
+    }
   } else {
     look->friction = phases_.slip_force();
     look->sliding_acc = phases_.SlidingAcceleration(state);
