@@ -1,4 +1,4 @@
-// The batch's speed (docs/batch.md): record parsing in MB/s, the newmark and one-mode kernels over
+// The batch's speed (docs/batch.md): record parsing in MB/s (column, AT2, K-NET, COSMOS), the newmark and one-mode kernels over
 // 18 million samples, and slidelab batch end to end on generated records (reading included).
 //   build/bench/batch_bench --benchmark_filter=Parse
 //   build/bench/batch_bench --benchmark_filter=Kernel   (newmark and the one-mode kernels)
@@ -61,8 +61,11 @@ void AppendValues(const std::vector<double>& acceleration, std::string* text, in
 }
 
 const std::string& LargeFile(RecordFormat format) {
-  static std::string column, at2, knet;
-  std::string& path = format == RecordFormat::kColumn ? column : format == RecordFormat::kAt2 ? at2 : knet;
+  static std::string column, at2, knet, cosmos;
+  std::string& path = format == RecordFormat::kColumn ? column
+                      : format == RecordFormat::kAt2  ? at2
+                      : format == RecordFormat::kKnet ? knet
+                                                      : cosmos;
   if (!path.empty()) return path;
   const std::size_t count = 4'000'000;  // about 50 MB of text
   const std::vector<double> a = Motion(1, count, 0.005);
@@ -74,6 +77,29 @@ const std::string& LargeFile(RecordFormat format) {
     text = "PEER NGA STRONG MOTION DATABASE RECORD\r\nbench\r\nACCELERATION TIME SERIES IN UNITS OF G\r\nNPTS= " +
            std::to_string(count) + ", DT= .0050 SEC\r\n";
     AppendValues(a, &text, 5);
+  } else if (format == RecordFormat::kCosmos) {
+    // A V2 file's headers (13 text lines, 100 integers, 100 reals with the sampling interval as the
+    // 34th), then the acceleration in cm/s2 as its fixed-width (8F10.5) fields.
+    text = "Corrected acceleration  (Format v01.20 with 13 text lines) Src: bench\n";
+    for (int i = 1; i < 13; ++i) text += "\n";
+    text += " 100 Integer-header values follow on  10 lines, Format= (10I8)\n";
+    for (int i = 0; i < 10; ++i) text += "    -999    -999    -999    -999    -999    -999    -999    -999    -999    -999\n";
+    text += " 100 Real-header values follow on  20 lines, Format= (5F15.6)\n";
+    for (int i = 0; i < 100; ++i) {
+      text += i == 33 ? "       0.005000" : "    -999.000000";
+      if ((i + 1) % 5 == 0) text += '\n';
+    }
+    text += "   1 Comment line(s) follow, each starting with a \"|\":\n| generated\n";
+    char buffer[24];
+    std::snprintf(buffer, sizeof buffer, "%8zu", count);
+    text += buffer;
+    text += " acceleration pts, approx 20000 secs, units=cm/sec2(04), Format=(8F10.5)\n";
+    for (std::size_t i = 0; i < count; ++i) {
+      const int n = std::snprintf(buffer, sizeof buffer, "%10.5f", a[i] * 100.0);
+      text.append(buffer, n);
+      if ((i + 1) % 8 == 0) text.push_back('\n');
+    }
+    text += "\nEnd-of-data for Chan  1 acceleration\n";
   } else {
     text = "Origin Time 2006/01/18\nLat. 0\nLon. 0\nDepth. (km) 1\nMag. 5\nStation Code X\nStation Lat. 0\n"
            "Station Lon. 0\nStation Height(m) 0\nRecord Time 2006/01/18\nSampling Freq(Hz) 200Hz\nDuration Time(s) 1\n"
@@ -106,9 +132,11 @@ void ParseBenchmark(benchmark::State& state, RecordFormat format, double dt) {
 void BM_ParseColumn(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kColumn, 0.005); }
 void BM_ParseAt2(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kAt2, 0.0); }
 void BM_ParseKnet(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kKnet, 0.0); }
+void BM_ParseCosmos(benchmark::State& state) { ParseBenchmark(state, RecordFormat::kCosmos, 0.0); }
 BENCHMARK(BM_ParseColumn)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_ParseAt2)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_ParseKnet)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_ParseCosmos)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 // 2,000 generated records of 9,000 samples (PGA 0.3 g, dt 0.01 s) end to end, made once.
 const std::vector<double>& EighteenMillionSamples() {
