@@ -46,7 +46,9 @@ HermiteTurn HermiteStationaryPoint(double value_a, double rate_a, double value_b
   // evaluations, no chain of unpredictable branches); from the first midpoint where the evaluated
   // sign disagrees (or after the exact halvings) the plain bisection carries on from that bracket.
   const bool rising_at_low = c > 0.0;
-  const std::int64_t path = static_cast<std::int64_t>(std::ldexp(RootGuess(a, b, c), kExactHalvings));
+  // The guess is in [0, 1 - 2^-53], so times 2^53 (exact) it is an integer plus a fraction.
+  const std::int64_t path = static_cast<std::int64_t>(RootGuess(a, b, c) * 0x1p53);
+  static_assert(kExactHalvings == 53, "0x1p53 above is 2^kExactHalvings");
   double low = 0.0, high = 1.0;
   int i = 0;
   double scale = 0.5;  // 2^-(i+1)
@@ -59,9 +61,10 @@ HermiteTurn HermiteStationaryPoint(double value_a, double rate_a, double value_b
     if (((slope > 0.0) == rising_at_low) != guess_low) break;
   }
   if (i > 0) {
+    // scale is 2^-(i+1) here; the bracket's ends are multiples of 2^-i (exact products).
     const std::int64_t left = path >> (kExactHalvings - i);
-    low = std::ldexp(static_cast<double>(left), -i);
-    high = std::ldexp(static_cast<double>(left + 1), -i);
+    low = static_cast<double>(left) * (2.0 * scale);
+    high = static_cast<double>(left + 1) * (2.0 * scale);
   }
   for (; i < kHalvings; ++i) {
     const double mid = 0.5 * (low + high);
