@@ -476,13 +476,13 @@ SolverStats Solver::Run() {
         phases_.Propagate(&state_, t_next, &trial_);
         ++stats_.steps;
         CheckFinite(trial_);
-        const std::optional<double> switch_time = switches_.FindSwitch(&state_, &trial_);
-        if (!switch_time) {
+        const double switch_time = switches_.FindSwitch(&state_, &trial_);
+        if (switch_time == SwitchLocator::kNoSwitch) {
           Commit(&trial_);
           continue;
         }
         const bool slipping = phases_.phase() == Phase::kSlip;
-        phases_.Propagate(&state_, *switch_time, &switch_state_);
+        phases_.Propagate(&state_, switch_time, &switch_state_);
         if (slipping) switch_state_.sv = 0.0;
         Commit(&switch_state_);
         StartSlipOrStick(slipping);

@@ -44,19 +44,19 @@ double SwitchLocator::SwitchFunction(PhaseState* state, int branch, double* rate
   return branch * phases_->RequiredFriction(state) - holding_force_;
 }
 
-std::optional<double> SwitchLocator::FindSwitch(PhaseState* from, PhaseState* to) {
-  if (fixed_base_) return std::nullopt;
-  std::optional<double> earliest;
+double SwitchLocator::FindSwitch(PhaseState* from, PhaseState* to) {
+  if (fixed_base_) return kNoSwitch;
+  double earliest = kNoSwitch;
   for (int branch : Branches()) {
-    const std::optional<double> hi = PastSwitch(from, to, branch);
-    if (!hi) continue;
-    const double time = Locate(from, from->t, *hi, branch);
-    if (!earliest || time < *earliest) earliest = time;
+    const double hi = PastSwitch(from, to, branch);
+    if (hi == kNoSwitch) continue;
+    const double time = Locate(from, from->t, hi, branch);
+    if (earliest == kNoSwitch || time < earliest) earliest = time;
   }
   return earliest;
 }
 
-std::optional<double> SwitchLocator::PastSwitch(PhaseState* from, PhaseState* to, int branch) {
+double SwitchLocator::PastSwitch(PhaseState* from, PhaseState* to, int branch) {
   double rate_from = 0.0, rate_to = 0.0;
   const double value_from = SwitchFunction(from, branch, &rate_from);
   const double value_to = SwitchFunction(to, branch, &rate_to);
@@ -64,13 +64,13 @@ std::optional<double> SwitchLocator::PastSwitch(PhaseState* from, PhaseState* to
   return CrossingInside(from, to->t - from->t, branch, value_from, rate_from, value_to, rate_to);
 }
 
-std::optional<double> SwitchLocator::CrossingInside(PhaseState* from, double h, int branch, double value_from,
+double SwitchLocator::CrossingInside(PhaseState* from, double h, int branch, double value_from,
                                                     double rate_from, double value_to, double rate_to) {
   const double a = value_from, b = rate_from * h, c = value_to, d = rate_to * h;
   // p(x) = a + b x + (3(c-a) - 2b - d) x^2 + (2(a-c) + b + d) x^3, x in [0, 1].
   const double q2 = 3 * (c - a) - 2 * b - d, q3 = 2 * (a - c) + b + d;
   const double disc = q2 * q2 - 3 * q3 * b;
-  if (disc < 0) return std::nullopt;
+  if (disc < 0) return kNoSwitch;
   for (double sign : {-1.0, 1.0}) {
     const double x = q3 != 0 ? (-q2 + sign * std::sqrt(disc)) / (3 * q3) : (q2 != 0 ? -b / (2 * q2) : -1);
     if (x <= 0.0 || x >= 1.0 || x * h < kNoProbeAfterStart) continue;
@@ -81,7 +81,7 @@ std::optional<double> SwitchLocator::CrossingInside(PhaseState* from, double h, 
     double rate = 0.0;
     if (IsAfter(branch, SwitchFunction(&probe_, branch, &rate))) return probe_.t;
   }
-  return std::nullopt;
+  return kNoSwitch;
 }
 
 double SwitchLocator::Locate(PhaseState* from, double lo, double hi, int branch) {
