@@ -185,26 +185,41 @@ int TableMotion::segment_index(double t, Side side) const {
 }
 
 MotionSample TableMotion::Evaluate(double t, Side side) const {
+  MotionSample out;
+  EvaluateInto(t, side, &out.acceleration, &out.velocity, &out.displacement, &out.jerk);
+  return out;
+}
+
+void TableMotion::EvaluateInto(double t, Side side, double* acc_out, double* vel_out, double* disp_out,
+                               double* jerk_out) const {
   const int i = segment_index(t, side);
-  if (i < 0 || t > end_time()) return {0.0, velocity(t), displacement(t), 0.0};
+  if (i < 0 || t > end_time()) {
+    *acc_out = 0.0;
+    *vel_out = velocity(t);
+    *disp_out = displacement(t);
+    *jerk_out = 0.0;
+    return;
+  }
   // One sine and cosine per term serve all four quantities.
   const MotionSegment& s = segments_[i];
   const double tau = t - s.t_begin;
-  MotionSample out;
-  out.acceleration = s.acc_begin + s.acc_slope * tau;
-  out.jerk = s.acc_slope;
-  out.velocity = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau + s.terms_vel_offset;
-  out.displacement = s.disp_begin + (s.vel_begin + s.terms_vel_offset) * tau + 0.5 * s.acc_begin * tau * tau +
-                     s.acc_slope * tau * tau * tau / 6.0 + s.terms_disp_offset;
+  double a = s.acc_begin + s.acc_slope * tau;
+  double jerk = s.acc_slope;
+  double v = s.vel_begin + s.acc_begin * tau + 0.5 * s.acc_slope * tau * tau + s.terms_vel_offset;
+  double u = s.disp_begin + (s.vel_begin + s.terms_vel_offset) * tau + 0.5 * s.acc_begin * tau * tau +
+             s.acc_slope * tau * tau * tau / 6.0 + s.terms_disp_offset;
   for (int j = 0; j < s.term_count; ++j) {
     const Sinusoid& term = s.terms[j];
     const double sin_now = std::sin(term.omega * t + term.phase), cos_now = std::cos(term.omega * t + term.phase);
-    out.acceleration += term.amplitude * sin_now;
-    out.jerk += term.amplitude * term.omega * cos_now;
-    out.velocity -= term.amplitude / term.omega * cos_now;
-    out.displacement -= term.amplitude / (term.omega * term.omega) * sin_now;
+    a += term.amplitude * sin_now;
+    jerk += term.amplitude * term.omega * cos_now;
+    v -= term.amplitude / term.omega * cos_now;
+    u -= term.amplitude / (term.omega * term.omega) * sin_now;
   }
-  return out;
+  *acc_out = a;
+  *vel_out = v;
+  *disp_out = u;
+  *jerk_out = jerk;
 }
 
 double TableMotion::next_breakpoint(double t) const {

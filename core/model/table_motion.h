@@ -75,6 +75,10 @@ class TableMotion : public Motion {
   double jerk(double t, Side side = Side::kRight) const override;
   double next_breakpoint(double t) const override;
   MotionSample Evaluate(double t, Side side) const override;
+  // The same four values written where the caller keeps them: a MotionSample returned through
+  // memory is read back in 16-byte words, which the callee's 8-byte stores cannot forward (a stall
+  // at each of the native solver's table samples).
+  void EvaluateInto(double t, Side side, double* acc_out, double* vel_out, double* disp_out, double* jerk_out) const;
 
   const std::vector<MotionSegment>& segments() const { return segments_; }
   // Index of the segment holding t (the last one for t at or past its end; -1 before the start).

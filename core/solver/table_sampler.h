@@ -18,7 +18,7 @@ struct TableSample {
 
 class TableSampler {
  public:
-  explicit TableSampler(const Motion& table) : table_(table) {}
+  explicit TableSampler(const Motion& table) : table_(table), segmented_(dynamic_cast<const TableMotion*>(&table)) {}
 
   const Motion& motion() const { return table_; }
 
@@ -31,6 +31,10 @@ class TableSampler {
     next_ = (next_ + 1) % static_cast<int>(memo_.size());
     sample.t = t;
     sample.side = side;
+    if (segmented_) {
+      segmented_->EvaluateInto(t, side, &sample.a, &sample.v, &sample.u, &sample.jerk);
+      return sample;
+    }
     const MotionSample m = table_.Evaluate(t, side);
     sample.a = m.acceleration;
     sample.v = m.velocity;
@@ -50,6 +54,7 @@ class TableSampler {
 
  private:
   const Motion& table_;
+  const TableMotion* segmented_;  // the same table when it is a TableMotion (evaluated in place), else null
   std::array<TableSample, 4> memo_;
   int next_ = 0;
   double breakpoint_from_ = -1.0, breakpoint_ = 0.0;  // s
