@@ -37,6 +37,7 @@ find_package(Threads REQUIRED)
 # The folders are the architecture (docs/architecture.md): core (one library per layer), engines
 # (interface, native, physics, one folder per engine), render (off-screen frames and video), cli.
 include(cmake/SlidelabLayer.cmake)
+include(cmake/SlidelabEngineModule.cmake)
 add_subdirectory(core)
 add_subdirectory(engines)
 add_subdirectory(render)

@@ -1,18 +1,18 @@
 # Google Benchmark programs (never timed tests) and whole-command timing scripts (render_study.sh).
 add_executable(native_bench native_bench.cc bench_main.cc)
-target_link_libraries(native_bench PRIVATE slidelab::engines slidelab::core benchmark::benchmark)
+target_link_libraries(native_bench PRIVATE slidelab_linked_engines slidelab::engines slidelab::core benchmark::benchmark)
 target_compile_definitions(native_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                )
 
 add_executable(physics_engine_bench physics_engine_bench.cc)
-target_link_libraries(physics_engine_bench PRIVATE benchmark::benchmark slidelab::engines slidelab::core)
+target_link_libraries(physics_engine_bench PRIVATE slidelab_linked_engines benchmark::benchmark slidelab::engines slidelab::core)
 target_compile_definitions(physics_engine_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(batch_bench batch_bench.cc bench_main.cc)
-target_link_libraries(batch_bench PRIVATE slidelab_cli_lib benchmark::benchmark)
+target_link_libraries(batch_bench PRIVATE slidelab_linked_engines slidelab_cli_lib benchmark::benchmark)
 if(TARGET slidelab::render)
   add_executable(render_frame_bench render_frame_bench.cc)
-  target_link_libraries(render_frame_bench PRIVATE slidelab::render slidelab::engines slidelab::core benchmark::benchmark)
+  target_link_libraries(render_frame_bench PRIVATE slidelab_linked_engines slidelab::render slidelab::engines slidelab::core benchmark::benchmark)
   target_compile_definitions(render_frame_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
@@ -20,7 +20,7 @@ endif()
 # directly, so it links the engine's library itself; an engine built without (SLIDELAB_WITH_<ENGINE>
 # OFF) has no bare loop.
 add_executable(physics_bare_bench physics_bare_bench.cc bare/bare_input.cc)
-target_link_libraries(physics_bare_bench PRIVATE benchmark::benchmark slidelab::engines slidelab::core)
+target_link_libraries(physics_bare_bench PRIVATE slidelab_linked_engines benchmark::benchmark slidelab::engines slidelab::core)
 target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SLIDELAB_WITH_BULLET)
   pkg_check_modules(BARE_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -48,7 +48,7 @@ endif()
 
 # The engine table of docs/engines.md: every registered engine on every agreement case, one table.
 add_executable(engine_table engine_table.cc)
-target_link_libraries(engine_table PRIVATE slidelab::engines slidelab::core fmt::fmt)
+target_link_libraries(engine_table PRIVATE slidelab_linked_engines slidelab::engines slidelab::core fmt::fmt)
 target_compile_definitions(engine_table PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SLIDELAB_BUILD_TESTS)
   slidelab_add_test(engine_table_test ${PROJECT_SOURCE_DIR}/tests/bench/engine_table_test.cc)
@@ -57,5 +57,5 @@ if(SLIDELAB_BUILD_TESTS)
 endif()
 
 add_executable(calibration_bench calibration_bench.cc bench_main.cc)
-target_link_libraries(calibration_bench PRIVATE slidelab_cli_lib benchmark::benchmark)
+target_link_libraries(calibration_bench PRIVATE slidelab_linked_engines slidelab_cli_lib benchmark::benchmark)
 target_compile_definitions(calibration_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

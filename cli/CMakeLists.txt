@@ -25,3 +25,20 @@ slidelab_layer(NAME cli_lib FOLDER cli SOURCES ${sources} DEPENDS ${deps})
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)
 set_target_properties(slidelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The physics engines' modules (cmake/SlidelabEngineModule.cmake), opened when an engine is first
+# made, resolve their references to slidelab's own code against this executable: it exports its
+# symbols, and the layers a module uses are linked whole (an archive member no verb references would
+# otherwise be left out), so there is one copy of every global and exception type in the process.
+set(module_host slidelab_base slidelab_model slidelab_compare slidelab_engine_api slidelab_physics)
+foreach(engine bullet ode mujoco dart simbody)
+  list(APPEND module_host slidelab_${engine})
+endforeach()
+set_target_properties(slidelab PROPERTIES ENABLE_EXPORTS ON)
+foreach(layer IN LISTS module_host)
+  set_property(TARGET slidelab PROPERTY LINK_LIBRARY_OVERRIDE_${layer} WHOLE_ARCHIVE)
+endforeach()
+get_property(engine_modules GLOBAL PROPERTY SLIDELAB_ENGINE_MODULES)
+if(engine_modules)
+  add_dependencies(slidelab ${engine_modules})  # built with the command, beside it
+endif()

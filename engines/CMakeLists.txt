@@ -3,8 +3,9 @@
 # Each is a layer (cmake/SlidelabLayer.cmake): a physics engine sees api, physics and core's model,
 # never another engine.
 slidelab_layer(NAME engine_api FOLDER engines/api
-  SOURCES engine.cc engine_registry.cc plot_style.cc
-  DEPENDS slidelab_model slidelab_compare)
+  SOURCES engine.cc engine_registry.cc engine_module.cc plot_style.cc
+  DEPENDS slidelab_model slidelab_compare
+  PRIVATE_DEPENDS ${CMAKE_DL_LIBS})
 
 slidelab_layer(NAME native FOLDER engines/native
   SOURCES native_problem.cc newmark_engine.cc sampled_rows.cc slammer_newmark.cc
@@ -28,6 +29,18 @@ foreach(engine IN LISTS physics_engines)
   endif()
 endforeach()
 set(SLIDELAB_COMPILED_PHYSICS_ENGINES ${compiled_physics_engines} PARENT_SCOPE)
+
+# The compiled adapters linked into a program that links this object library (tests, benchmarks,
+# the Python module), so that program opens no engine module. An object library: its one object,
+# which registers the adapters before main, is always linked, not dropped as an unused archive member.
+add_library(slidelab_linked_engines OBJECT linked_engines.cc)
+set_target_properties(slidelab_linked_engines PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(slidelab_linked_engines PUBLIC slidelab_engine_api)
+foreach(engine IN LISTS compiled_physics_engines)
+  string(TOUPPER ${engine} upper)
+  target_link_libraries(slidelab_linked_engines PUBLIC slidelab_${engine}_adapter)
+  target_compile_definitions(slidelab_linked_engines PRIVATE SLIDELAB_LINKED_${upper})
+endforeach()
 
 # The registry's list of engines: sees every engine folder's factory.h (a stub's too).
 set(stage ${CMAKE_BINARY_DIR}/layers/engines)

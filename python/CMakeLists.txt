@@ -41,7 +41,9 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/slidelab)
 pybind11_add_module(slidelab_python MODULE NO_EXTRAS  # no LTO: the layers are not LTO objects, and it tripled the link time
  
   src/module.cc src/scenario_binding.cc src/result_binding.cc src/batch_binding.cc src/verb_binding.cc)
-target_link_libraries(slidelab_python PRIVATE slidelab_cli_lib)
+# The adapters linked in (engines/linked_engines.cc): Python opens this extension RTLD_LOCAL, so an
+# engine module could not resolve slidelab's symbols against it.
+target_link_libraries(slidelab_python PRIVATE slidelab_cli_lib slidelab_linked_engines)
 set_target_properties(slidelab_python PROPERTIES OUTPUT_NAME _slidelab LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 # The pure-Python part is copied beside the extension at every build, so the build tree is the package.

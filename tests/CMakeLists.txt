@@ -4,7 +4,7 @@ include(GoogleTest)
 # layer: they may include any header, and tests/support/ for their helpers.
 function(slidelab_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE slidelab::engines slidelab::core GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE slidelab_linked_engines slidelab::engines slidelab::core GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SLIDELAB_BINARY="$<TARGET_FILE:slidelab>")

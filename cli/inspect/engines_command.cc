@@ -12,7 +12,8 @@ void AddEnginesCommand(CLI::App& app, Action* action) {
     *action = [] {
       auto& registry = EngineRegistry::Global();
       for (const auto& name : registry.names()) {
-        if (registry.compiled(name)) std::cout << name << "\t" << registry.Get(name).description() << "\n";
+        // The entry's description: listing the engines opens no engine module.
+        if (registry.compiled(name)) std::cout << name << "\t" << registry.Entry(name).description << "\n";
         else std::cout << name << "\tnot compiled in\n";
       }
       return 0;

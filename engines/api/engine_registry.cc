@@ -8,39 +8,38 @@
 namespace slidelab {
 
 void EngineRegistry::Add(EngineEntry entry) {
-  Slot slot;
+  auto slot = std::make_unique<Slot>();
   const PlotStyle style = PlotStyleForIndex(static_cast<int>(slots_.size()));
   if (entry.plot_colour.empty()) entry.plot_colour = style.colour;
   if (entry.plot_dash.empty()) entry.plot_dash = style.dash;
-  if (entry.make) slot.engine = entry.make();
-  slot.entry = std::move(entry);
+  slot->entry = std::move(entry);
   slots_.push_back(std::move(slot));
 }
 
 std::vector<std::string> EngineRegistry::names() const {
   std::vector<std::string> out;
-  for (const auto& slot : slots_) out.push_back(slot.entry.name);
+  for (const auto& slot : slots_) out.push_back(slot->entry.name);
   return out;
 }
 
 std::vector<std::string> EngineRegistry::compiled_names() const {
   std::vector<std::string> out;
   for (const auto& slot : slots_) {
-    if (slot.engine) out.push_back(slot.entry.name);
+    if (slot->entry.make) out.push_back(slot->entry.name);
   }
   return out;
 }
 
 bool EngineRegistry::known(const std::string& name) const {
   for (const auto& slot : slots_) {
-    if (slot.entry.name == name) return true;
+    if (slot->entry.name == name) return true;
   }
   return false;
 }
 
 bool EngineRegistry::compiled(const std::string& name) const {
   for (const auto& slot : slots_) {
-    if (slot.entry.name == name) return slot.engine != nullptr;
+    if (slot->entry.name == name) return static_cast<bool>(slot->entry.make);
   }
   return false;
 }
@@ -55,19 +54,21 @@ std::string Join(const std::vector<std::string>& names) {
 
 const Engine& EngineRegistry::Get(const std::string& name) const {
   for (const auto& slot : slots_) {
-    if (slot.entry.name != name) continue;
-    if (!slot.engine) {
-      throw UnsupportedError("the " + name + " engine was not compiled in (" + slot.entry.not_compiled_reason +
+    if (slot->entry.name != name) continue;
+    if (!slot->entry.make) {
+      throw UnsupportedError("the " + name + " engine was not compiled in (" + slot->entry.not_compiled_reason +
                              "); use one of: " + Join(compiled_names()));
     }
-    return *slot.engine;
+    std::lock_guard<std::mutex> lock(slot->making);
+    if (!slot->engine) slot->engine = slot->entry.make();  // a throw leaves it unmade: the next call retries
+    return *slot->engine;
   }
   throw InputError("--engines: unknown engine '" + name + "'; known engines: " + Join(names()));
 }
 
 const EngineEntry& EngineRegistry::Entry(const std::string& name) const {
   for (const auto& slot : slots_) {
-    if (slot.entry.name == name) return slot.entry;
+    if (slot->entry.name == name) return slot->entry;
   }
   throw InputError("unknown engine '" + name + "'; known engines: " + Join(names()));
 }

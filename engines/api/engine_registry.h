@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct EngineEntry {
   std::string name;
   std::string description;
   EngineKind kind = EngineKind::kNative;
-  std::function<std::unique_ptr<Engine>()> make;  // empty when not compiled in
+  // Empty when not compiled in. Called the first time the engine is asked for (Get), not at
+  // registration: a physics engine's make opens its module (engines/api/engine_module.h).
+  std::function<std::unique_ptr<Engine>()> make;
   std::string not_compiled_reason;                // why `make` is empty
   // Scenario keys the engine reads (engines.<name>); a stub has them too, so a file loads in every build.
   std::vector<SectionSpec> sections;
@@ -45,7 +48,8 @@ class EngineRegistry {
   bool known(const std::string& name) const;
   bool compiled(const std::string& name) const;
   // Throws InputError for an unknown name and UnsupportedError ("the bullet engine was not compiled
-  // in; use one of: ...") for one that is known but not compiled.
+  // in; use one of: ...") for one that is known but not compiled, or whose module cannot be loaded.
+  // The engine is made on the first call (safe from several threads at once) and kept.
   const Engine& Get(const std::string& name) const;
   // The entry of a known engine, compiled in or not; throws InputError for an unknown name.
   const EngineEntry& Entry(const std::string& name) const;
@@ -53,9 +57,10 @@ class EngineRegistry {
  private:
   struct Slot {
     EngineEntry entry;
-    std::unique_ptr<Engine> engine;
+    mutable std::mutex making;  // guards engine: made on first use
+    mutable std::unique_ptr<Engine> engine;
   };
-  std::vector<Slot> slots_;
+  std::vector<std::unique_ptr<Slot>> slots_;
 };
 
 // Parses "a,b,c" into engine names, each checked to be known to `registry` (InputError otherwise).

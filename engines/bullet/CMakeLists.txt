@@ -15,8 +15,13 @@ if(NOT BULLET_CFLAGS MATCHES "BT_USE_DOUBLE_PRECISION")
   message(FATAL_ERROR "bullet-float64 does not define BT_USE_DOUBLE_PRECISION (cflags: ${BULLET_CFLAGS})")
 endif()
 
+# The entry layer (entry, settings, factory: no bullet headers) is linked into every program; the
+# adapter is the module slidelab_engine_bullet.so and the static slidelab_bullet_adapter
+# (cmake/SlidelabEngineModule.cmake).
 slidelab_layer(NAME bullet FOLDER engines/bullet
-  SOURCES bullet_entry.cc bullet_settings.cc bullet_world.cc bullet_engine.cc factory.cc
-  DEPENDS slidelab_physics
-  PRIVATE_DEPENDS PkgConfig::BULLET)
+  SOURCES bullet_entry.cc bullet_settings.cc factory.cc
+  DEPENDS slidelab_physics)
 slidelab_generated_header(slidelab_bullet ${CMAKE_CURRENT_SOURCE_DIR}/bullet_config.h.in engines/bullet/bullet_config.h)
+slidelab_engine_adapter(NAME bullet
+  SOURCES bullet_world.cc bullet_engine.cc bullet_module.cc
+  LIBRARIES PkgConfig::BULLET)

@@ -1,5 +1,6 @@
 #include "engines/bullet/bullet_engine.h"
 
+#include "engines/bullet/factory.h"
 #include "engines/bullet/bullet_config.h"
 #include "engines/bullet/bullet_settings.h"
 #include "engines/bullet/bullet_world.h"
@@ -59,11 +60,6 @@ class BulletEngine : public PhysicsEngine {
 };
 
 }  // namespace
-
-std::string BulletEngineDescription() {
-  return "Bullet " SLIDELAB_BULLET_VERSION " Featherstone multibody (double precision) on a kinematic table, "
-         "static/kinetic friction emulated";
-}
 
 std::unique_ptr<Engine> MakeBulletEngine() { return std::make_unique<BulletEngine>(); }
 

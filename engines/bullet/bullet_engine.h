@@ -9,6 +9,5 @@
 namespace slidelab {
 
 std::unique_ptr<Engine> MakeBulletEngine();
-std::string BulletEngineDescription();
 
 }  // namespace slidelab

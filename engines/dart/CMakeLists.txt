@@ -17,8 +17,13 @@ endif()
 
 find_package(DART 6.12 REQUIRED COMPONENTS dart CONFIG)
 set(SLIDELAB_DART_VERSION_STRING ${DART_VERSION})
+# The entry layer (entry, settings, factory: no dart headers) is linked into every program; the
+# adapter is the module slidelab_engine_dart.so and the static slidelab_dart_adapter
+# (cmake/SlidelabEngineModule.cmake).
 slidelab_layer(NAME dart FOLDER engines/dart
-  SOURCES dart_entry.cc dart_settings.cc dart_world.cc dart_engine.cc factory.cc
-  DEPENDS slidelab_physics
-  PRIVATE_DEPENDS dart)
+  SOURCES dart_entry.cc dart_settings.cc factory.cc
+  DEPENDS slidelab_physics)
 slidelab_generated_header(slidelab_dart ${CMAKE_CURRENT_SOURCE_DIR}/dart_config.h.in engines/dart/dart_config.h)
+slidelab_engine_adapter(NAME dart
+  SOURCES dart_world.cc dart_engine.cc dart_module.cc
+  LIBRARIES dart)

@@ -1,5 +1,6 @@
 #include "engines/dart/dart_engine.h"
 
+#include "engines/dart/factory.h"
 #include "engines/dart/dart_config.h"
 #include "engines/dart/dart_settings.h"
 #include "engines/dart/dart_world.h"
@@ -64,11 +65,6 @@ class DartEngine : public PhysicsEngine {
 };
 
 }  // namespace
-
-std::string DartEngineDescription() {
-  return "DART " SLIDELAB_DART_VERSION " skeletons (double precision) on a velocity-driven table joint, boxed-LCP "
-         "contact, static/kinetic friction emulated";
-}
 
 std::unique_ptr<Engine> MakeDartEngine() { return std::make_unique<DartEngine>(); }
 

@@ -10,6 +10,5 @@
 namespace slidelab {
 
 std::unique_ptr<Engine> MakeDartEngine();
-std::string DartEngineDescription();
 
 }  // namespace slidelab

@@ -1,5 +1,5 @@
-#include "engines/dart/dart_settings.h"
 #include "engines/dart/factory.h"
+#include "engines/dart/dart_settings.h"
 #include "engines/physics/physics_agreement.h"
 
 namespace slidelab {

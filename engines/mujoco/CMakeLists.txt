@@ -22,8 +22,13 @@ add_library(slidelab_mujoco_library INTERFACE)
 target_include_directories(slidelab_mujoco_library INTERFACE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(slidelab_mujoco_library INTERFACE ${MUJOCO_LIBRARY})
 
+# The entry layer (entry, settings, factory: no mujoco headers) is linked into every program; the
+# adapter is the module slidelab_engine_mujoco.so and the static slidelab_mujoco_adapter
+# (cmake/SlidelabEngineModule.cmake).
 slidelab_layer(NAME mujoco FOLDER engines/mujoco
-  SOURCES mujoco_entry.cc mujoco_settings.cc mujoco_runtime.cc mujoco_world.cc mujoco_engine.cc factory.cc
-  DEPENDS slidelab_physics
-  PRIVATE_DEPENDS slidelab_mujoco_library)
+  SOURCES mujoco_entry.cc mujoco_settings.cc factory.cc
+  DEPENDS slidelab_physics)
 slidelab_generated_header(slidelab_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_config.h.in engines/mujoco/mujoco_config.h)
+slidelab_engine_adapter(NAME mujoco
+  SOURCES mujoco_runtime.cc mujoco_world.cc mujoco_engine.cc mujoco_module.cc
+  LIBRARIES slidelab_mujoco_library)

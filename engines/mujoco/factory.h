@@ -7,4 +7,7 @@ namespace slidelab {
 EngineEntry MujocoEngineEntry();
 // What the two share (mujoco_entry.cc): name, kind, settings section, compare's tolerances, plot style.
 EngineEntry MujocoEntryWithoutEngine();
+// The compiled adapter's description with its library's version (factory.cc), which `slidelab engines`
+// prints and the adapter's Engine::description returns.
+std::string MujocoEngineDescription();
 }  // namespace slidelab

@@ -1,5 +1,6 @@
 #include "engines/mujoco/mujoco_engine.h"
 
+#include "engines/mujoco/factory.h"
 #include "engines/mujoco/mujoco_config.h"
 #include "engines/mujoco/mujoco_runtime.h"
 #include "engines/mujoco/mujoco_settings.h"
@@ -75,11 +76,6 @@ class MujocoEngine : public PhysicsEngine {
 };
 
 }  // namespace
-
-std::string MujocoEngineDescription() {
-  return "MuJoCo " SLIDELAB_MUJOCO_VERSION " generalized coordinates (double precision) on a driven table joint, "
-         "soft contact, joint dry friction, static/kinetic friction emulated";
-}
 
 std::unique_ptr<Engine> MakeMujocoEngine() { return std::make_unique<MujocoEngine>(); }
 

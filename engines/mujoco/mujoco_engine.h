@@ -9,6 +9,5 @@
 namespace slidelab {
 
 std::unique_ptr<Engine> MakeMujocoEngine();
-std::string MujocoEngineDescription();
 
 }  // namespace slidelab

@@ -25,8 +25,13 @@ if(NOT SLIDELAB_ODE_IS_DOUBLE)
   message(FATAL_ERROR "ODE is not built in double precision (dDOUBLE is not defined by <ode/ode.h>)")
 endif()
 
+# The entry layer (entry, settings, factory: no ode headers) is linked into every program; the
+# adapter is the module slidelab_engine_ode.so and the static slidelab_ode_adapter
+# (cmake/SlidelabEngineModule.cmake).
 slidelab_layer(NAME ode FOLDER engines/ode
-  SOURCES ode_entry.cc ode_settings.cc ode_runtime.cc ode_world.cc ode_engine.cc factory.cc
-  DEPENDS slidelab_physics
-  PRIVATE_DEPENDS PkgConfig::ODE)
+  SOURCES ode_entry.cc ode_settings.cc factory.cc
+  DEPENDS slidelab_physics)
 slidelab_generated_header(slidelab_ode ${CMAKE_CURRENT_SOURCE_DIR}/ode_config.h.in engines/ode/ode_config.h)
+slidelab_engine_adapter(NAME ode
+  SOURCES ode_runtime.cc ode_world.cc ode_engine.cc ode_module.cc
+  LIBRARIES PkgConfig::ODE)

@@ -7,4 +7,7 @@ namespace slidelab {
 EngineEntry OdeEngineEntry();
 // What the two share (ode_entry.cc): name, kind, settings section, compare's tolerances, plot style.
 EngineEntry OdeEntryWithoutEngine();
+// The compiled adapter's description with its library's version (factory.cc), which `slidelab engines`
+// prints and the adapter's Engine::description returns.
+std::string OdeEngineDescription();
 }  // namespace slidelab

@@ -1,5 +1,6 @@
 #include "engines/ode/ode_engine.h"
 
+#include "engines/ode/factory.h"
 #include "engines/ode/ode_config.h"
 #include "engines/ode/ode_runtime.h"
 #include "engines/ode/ode_settings.h"
@@ -77,11 +78,6 @@ class OdeEngine : public PhysicsEngine {
 };
 
 }  // namespace
-
-std::string OdeEngineDescription() {
-  return "ODE " SLIDELAB_ODE_VERSION " rigid bodies and slider joints (double precision) on a kinematic table, "
-         "static/kinetic friction emulated";
-}
 
 std::unique_ptr<Engine> MakeOdeEngine() { return std::make_unique<OdeEngine>(); }
 

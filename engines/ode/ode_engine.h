@@ -9,6 +9,5 @@
 namespace slidelab {
 
 std::unique_ptr<Engine> MakeOdeEngine();
-std::string OdeEngineDescription();
 
 }  // namespace slidelab

@@ -1,5 +1,6 @@
 #include "engines/simbody/simbody_engine.h"
 
+#include "engines/simbody/factory.h"
 #include "engines/physics/physics_engine.h"
 #include "engines/simbody/simbody_config.h"
 #include "engines/simbody/simbody_settings.h"
@@ -70,11 +71,6 @@ class SimbodyEngine : public PhysicsEngine {
 };
 
 }  // namespace
-
-std::string SimbodyEngineDescription() {
-  return "Simbody " SLIDELAB_SIMBODY_VERSION " multibody tree (double precision) on sliders, friction through a "
-         "constraint's multiplier, static/kinetic friction emulated";
-}
 
 std::unique_ptr<Engine> MakeSimbodyEngine() { return std::make_unique<SimbodyEngine>(); }
 

@@ -10,6 +10,5 @@
 namespace slidelab {
 
 std::unique_ptr<Engine> MakeSimbodyEngine();
-std::string SimbodyEngineDescription();
 
 }  // namespace slidelab

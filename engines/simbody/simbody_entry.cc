@@ -1,5 +1,5 @@
-#include "engines/physics/physics_agreement.h"
 #include "engines/simbody/factory.h"
+#include "engines/physics/physics_agreement.h"
 #include "engines/simbody/simbody_settings.h"
 
 namespace slidelab {
