@@ -30,10 +30,8 @@ set_target_properties(slidelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 # made, resolve their references to slidelab's own code against this executable: it exports its
 # symbols, and the layers a module uses are linked whole (an archive member no verb references would
 # otherwise be left out), so there is one copy of every global and exception type in the process.
-set(module_host slidelab_base slidelab_model slidelab_compare slidelab_engine_api slidelab_physics)
-foreach(engine bullet ode mujoco dart simbody)
-  list(APPEND module_host slidelab_${engine})
-endforeach()
+get_property(engine_entry_layers GLOBAL PROPERTY SLIDELAB_ENGINE_ENTRY_LAYERS)  # each engine's entry and settings
+set(module_host slidelab_base slidelab_model slidelab_compare slidelab_engine_api slidelab_physics ${engine_entry_layers})
 set_target_properties(slidelab PROPERTIES ENABLE_EXPORTS ON)
 foreach(layer IN LISTS module_host)
   set_property(TARGET slidelab PROPERTY LINK_LIBRARY_OVERRIDE_${layer} WHOLE_ARCHIVE)

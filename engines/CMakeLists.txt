@@ -23,6 +23,7 @@ set(compiled_physics_engines "")
 foreach(engine IN LISTS physics_engines)
   add_subdirectory(${engine})
   list(APPEND builtin_engines slidelab_${engine})
+  set_property(GLOBAL APPEND PROPERTY SLIDELAB_ENGINE_ENTRY_LAYERS slidelab_${engine})  # cli/CMakeLists.txt
   string(TOUPPER ${engine} upper)
   if(SLIDELAB_WITH_${upper})
     list(APPEND compiled_physics_engines ${engine})

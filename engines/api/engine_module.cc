@@ -21,9 +21,12 @@ std::map<std::string, EngineMaker>& Linked() {
   return linked;
 }
 
-std::string LastDlError() {
+// dlerror()'s message, without the file's name it starts with when the message names it already.
+std::string LastDlError(const std::string& path) {
   const char* error = dlerror();
-  return error ? error : "unknown error";
+  std::string message = error ? error : "unknown error";
+  if (message.rfind(path + ": ", 0) == 0) message.erase(0, path.size() + 2);
+  return message;
 }
 
 }  // namespace
@@ -52,13 +55,13 @@ std::unique_ptr<Engine> MakeEngineFromModule(const std::string& name) {
   // global: memory reuse, registries, exception types).
   void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!module) {
-    throw UnsupportedError("cannot load the " + name + " engine's module " + path + ": " + LastDlError());
+    throw UnsupportedError("cannot load the " + name + " engine's module " + path + ": " + LastDlError(path));
   }
   const std::string symbol = "slidelab_make_engine_" + name;
   dlerror();
   void* entry = dlsym(module, symbol.c_str());
   if (!entry) {
-    throw UnsupportedError("the " + name + " engine's module " + path + " has no " + symbol + ": " + LastDlError());
+    throw UnsupportedError("the " + name + " engine's module " + path + " has no " + symbol + ": " + LastDlError(path));
   }
   auto make = reinterpret_cast<Engine* (*)()>(entry);
   return std::unique_ptr<Engine>(make());
