@@ -37,7 +37,9 @@ void ParseShard(const std::string& text, std::size_t* index, std::size_t* count)
 }
 
 int RunBatch(const BatchOptions& options) {
-  // The registry is made before any thread starts (its first use registers the engines).
+  // The registry is made before any thread starts (its first use registers the engines); each engine
+  // is made, a physics engine's module opened, by the first case that asks for it (under the
+  // registry's lock).
   EngineRegistry::Global();
   const Manifest manifest = ParseManifest(ReadTextFile(options.manifest, "manifest"), options.manifest);
   if (options.series) CheckSeriesNames(manifest, options.manifest);
