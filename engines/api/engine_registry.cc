@@ -61,6 +61,7 @@ const Engine& EngineRegistry::Get(const std::string& name) const {
     }
     std::lock_guard<std::mutex> lock(slot->making);
     if (!slot->engine) slot->engine = slot->entry.make();  // a throw leaves it unmade: the next call retries
+    if (!slot->engine) throw UnsupportedError("the " + name + " engine's entry made no engine");
     return *slot->engine;
   }
   throw InputError("--engines: unknown engine '" + name + "'; known engines: " + Join(names()));

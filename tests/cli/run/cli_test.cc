@@ -175,7 +175,7 @@ TEST(EngineRegistryStub, AnEngineNotCompiledInSaysSoByNameAndListsTheOthers) {
   EngineEntry native;
   native.name = "native";
   native.description = "x";
-  native.make = [] { return std::unique_ptr<Engine>(); };
+  native.make = [] { return std::unique_ptr<Engine>(); };  // compiled in: an entry with a make (never called here)
   registry.Add(native);
   EngineEntry warp;
   warp.name = "warp";
@@ -187,7 +187,7 @@ TEST(EngineRegistryStub, AnEngineNotCompiledInSaysSoByNameAndListsTheOthers) {
     registry.Get("warp");
     FAIL() << "expected UnsupportedError";
   } catch (const UnsupportedError& error) {
-    EXPECT_STREQ(error.what(), "the warp engine was not compiled in (this build has no warp adapter); use one of: ");
+    EXPECT_STREQ(error.what(), "the warp engine was not compiled in (this build has no warp adapter); use one of: native");
   }
 }
 
