@@ -25,3 +25,18 @@ slidelab_layer(NAME cli_lib FOLDER cli SOURCES ${sources} DEPENDS ${deps})
 add_executable(slidelab main.cc)
 target_link_libraries(slidelab PRIVATE slidelab_cli_lib)
 set_target_properties(slidelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The physics engines' modules (cmake/SlidelabEngineModule.cmake), opened when an engine is first
+# made, resolve their references to slidelab's own code against this executable: it exports its
+# symbols, and the layers a module uses are linked whole (an archive member no verb references would
+# otherwise be left out), so there is one copy of every global and exception type in the process.
+get_property(engine_entry_layers GLOBAL PROPERTY SLIDELAB_ENGINE_ENTRY_LAYERS)  # each engine's entry and settings
+set(module_host slidelab_base slidelab_model slidelab_compare slidelab_engine_api slidelab_physics ${engine_entry_layers})
+set_target_properties(slidelab PROPERTIES ENABLE_EXPORTS ON)
+foreach(layer IN LISTS module_host)
+  set_property(TARGET slidelab PROPERTY LINK_LIBRARY_OVERRIDE_${layer} WHOLE_ARCHIVE)
+endforeach()
+get_property(engine_modules GLOBAL PROPERTY SLIDELAB_ENGINE_MODULES)
+if(engine_modules)
+  add_dependencies(slidelab ${engine_modules})  # built with the command, beside it
+endif()
