@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "tests/support/compiled_engines.h"
 #include "tests/support/slidelab_process.h"
 
 namespace slidelab::testing_cli {
@@ -32,17 +33,6 @@ const std::map<std::string, std::vector<std::string>> kEngineFiles = {
     {"dart", {"slidelab_engine_dart.so", "libdart.so"}},
     {"simbody", {"slidelab_engine_simbody.so", "libSimTK"}},
 };
-
-// The physics engines the configure compiled in (engines/CMakeLists.txt), e.g. "bullet,ode".
-std::set<std::string> CompiledPhysicsEngines() {
-  std::set<std::string> names;
-  std::stringstream in(SLIDELAB_COMPILED_PHYSICS_ENGINES);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    if (!name.empty()) names.insert(name);
-  }
-  return names;
-}
 
 void ExpectNoEngineLoaded(const CommandResult& run, const std::string& except = "") {
   EXPECT_THAT(run.output, HasSubstr("libyaml-cpp")) << "the loader's log is read";

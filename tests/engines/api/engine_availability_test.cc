@@ -8,21 +8,11 @@
 
 #include "core/base/error.h"
 #include "engines/api/engine_registry.h"
+#include "tests/support/compiled_engines.h"
 #include "tests/support/registry_engines.h"
 
 namespace slidelab {
 namespace {
-
-// The physics engines the configure compiled in (engines/CMakeLists.txt), e.g. "bullet,ode".
-std::set<std::string> ConfiguredPhysicsEngines() {
-  std::set<std::string> names;
-  std::stringstream in(SLIDELAB_COMPILED_PHYSICS_ENGINES);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    if (!name.empty()) names.insert(name);
-  }
-  return names;
-}
 
 void ExpectAvailability(const std::string& name, bool compiled) {
   const auto& registry = EngineRegistry::Global();
@@ -42,7 +32,7 @@ void ExpectAvailability(const std::string& name, bool compiled) {
 }
 
 TEST(EngineAvailability, EveryPhysicsEngineFollowsItsSwitch) {
-  const std::set<std::string> configured = ConfiguredPhysicsEngines();
+  const std::set<std::string> configured = CompiledPhysicsEngines();
   for (const auto& name : testing::KnownEngines(EngineKind::kPhysics)) ExpectAvailability(name, configured.contains(name));
   // And each engine the configure compiled is registered as one.
   for (const auto& name : configured) {
