@@ -39,6 +39,24 @@ if(SLIDELAB_WITH_MUJOCO)
   target_link_libraries(physics_bare_bench PRIVATE slidelab_mujoco_library)
   target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_BARE_MUJOCO)
 endif()
+if(SLIDELAB_WITH_DART)
+  find_package(DART 6.12 REQUIRED COMPONENTS dart CONFIG)
+  target_sources(physics_bare_bench PRIVATE bare/dart_bare_loop.cc)
+  target_link_libraries(physics_bare_bench PRIVATE dart)
+  target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_BARE_DART)
+endif()
+if(SLIDELAB_WITH_SIMBODY)
+  # Compiled as the simbody adapter is (engines/simbody/CMakeLists.txt): C++17, since Simbody 3.7's
+  # headers are ambiguous under C++20, and without NDEBUG, since Debian's library was built without it
+  # and its headers change class layouts on it. Its own object library: the standard is per target.
+  find_package(Simbody 3.7 REQUIRED CONFIG)
+  add_library(physics_bare_simbody OBJECT bare/simbody_bare_loop.cc)
+  target_link_libraries(physics_bare_simbody PRIVATE slidelab::engines slidelab::core SimTKsimbody SimTKmath SimTKcommon)
+  set_target_properties(physics_bare_simbody PROPERTIES CXX_STANDARD 17)
+  target_compile_options(physics_bare_simbody PRIVATE -UNDEBUG)
+  target_link_libraries(physics_bare_bench PRIVATE physics_bare_simbody SimTKsimbody SimTKmath SimTKcommon)
+  target_compile_definitions(physics_bare_bench PRIVATE SLIDELAB_BARE_SIMBODY)
+endif()
 # One iteration of each, as a test: every bare loop runs the adapter's model (the program exits 1 when
 # a bare loop's last state is not the adapter's last row).
 if(SLIDELAB_BUILD_TESTS)

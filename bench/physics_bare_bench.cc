@@ -48,6 +48,12 @@ const std::vector<BareEngine>& BareEngines() {
 #ifdef SLIDELAB_BARE_MUJOCO
       {"mujoco", PrepareMujocoBareLoop},
 #endif
+#ifdef SLIDELAB_BARE_DART
+      {"dart", PrepareDartBareLoop},
+#endif
+#ifdef SLIDELAB_BARE_SIMBODY
+      {"simbody", PrepareSimbodyBareLoop},
+#endif
   };
   return engines;
 }

@@ -45,5 +45,7 @@ BareInput MakeBareInput(const Scenario& scenario, double step, const std::string
 BareLoop PrepareBulletBareLoop(const Scenario& scenario);
 BareLoop PrepareOdeBareLoop(const Scenario& scenario);
 BareLoop PrepareMujocoBareLoop(const Scenario& scenario);
+BareLoop PrepareDartBareLoop(const Scenario& scenario);
+BareLoop PrepareSimbodyBareLoop(const Scenario& scenario);
 
 }  // namespace slidelab
