@@ -30,8 +30,12 @@ struct SimbodyWorld::Impl {
   SimTK::Vector applied_udot;     // m/s2, M^-1 times the plates' forces
   SimTK::Vector base_response;    // M^-1 times a unit force on the base's mobility (1/kg)
   double normal = 0.0;            // N, the base mobilizer's reaction normal to the plane
+  double time = 0.0;              // s, for the error message (the State's own time is not advanced:
+                                  // updTime would invalidate its cache stages every step)
+  // The mobilities' and coordinates' indices, looked up once (Simbody finds them through the State's
+  // cache and a dynamic_cast: 6 % of a step when read every step, by perf).
   int base_u = 0, base_q = 0;
-  std::vector<int> plate_u;
+  std::vector<int> plate_u, plate_q;
 
   Impl(const PhysicsPlan& p, const SimbodySettings& settings, double table_start, double table_vel_start);
   void Translate();
@@ -47,7 +51,10 @@ SimbodyWorld::Impl::Impl(const PhysicsPlan& p, const SimbodySettings& settings, 
   system.realizeModel(state);
   base_u = base.getFirstUIndex(state);
   base_q = base.getFirstQIndex(state);
-  for (const auto& plate : plate_bodies) plate_u.push_back(plate.getFirstUIndex(state));
+  for (const auto& plate : plate_bodies) {
+    plate_u.push_back(plate.getFirstUIndex(state));
+    plate_q.push_back(plate.getFirstQIndex(state));
+  }
   // The body at rest on the table (moving with it), the plates in static equilibrium along the plane.
   base.setQ(state, table_start);
   base.setU(state, table_vel_start);
@@ -109,12 +116,12 @@ void SimbodyWorld::Impl::Accelerations() {
 
 WorldState SimbodyWorld::Impl::Read() const {
   WorldState out;
-  out.base_pos = q[base.getFirstQIndex(state)];
+  out.base_pos = q[base_q];
   out.base_vel = u[base_u];
   out.plate_disp.resize(plates);
   out.plate_vel.resize(plates);
   for (int i = 0; i < plates; ++i) {
-    out.plate_disp[i] = q[plate_bodies[i].getFirstQIndex(state)];
+    out.plate_disp[i] = q[plate_q[i]];
     out.plate_vel[i] = u[plate_u[i]];
   }
   return out;
@@ -155,7 +162,7 @@ WorldState SimbodyWorld::Step(const StepCommand& command) {
     const double friction = m.plan.fixed_base ? required : std::clamp(required, -limit, limit);
     m.u += h * (m.gravity_udot + m.applied_udot + friction * m.base_response);
     m.q += h * m.u;  // sliders: qdot = u
-    m.state.updTime() += h;
+    m.time += h;
 
     WorldState out = m.Read();
     out.interface_force = friction;
@@ -163,7 +170,7 @@ WorldState SimbodyWorld::Step(const StepCommand& command) {
     out.in_contact = on_table && normal > 0.0;
     return out;
   } catch (const SimTK::Exception::Base& e) {
-    throw RunError(std::string("Simbody failed at t = ") + std::to_string(m.state.getTime()) + " s: " + e.what());
+    throw RunError(std::string("Simbody failed at t = ") + std::to_string(m.time) + " s: " + e.what());
   }
 }
 
