@@ -27,8 +27,8 @@ namespace slidelab {
 namespace {
 
 // m: the same model, stepped with the same operations, differs only by the rounding of the rods'
-// forces summed in another order (1e-16 relative a step; measured: bullet 1.4e-11 m, ode and mujoco
-// under 1e-15 m); 1e-9 m is under a millionth of the stretch's sliding (5.2 mm at its end).
+// forces summed in another order (1e-16 relative a step; measured: bullet 1.4e-11 m, ode, mujoco, dart
+// and simbody under 1e-15 m); 1e-9 m is under a millionth of the stretch's sliding (5.2 mm at its end).
 constexpr double kSameModelTolerance = 1e-9;
 
 struct BareEngine {
