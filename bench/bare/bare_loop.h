@@ -37,7 +37,8 @@ struct BareEnd {
 // and the table positions (BareInput).
 using BareLoop = std::function<BareEnd()>;
 
-// The table's position at every step of `plan`.
+// The table's position at every step of `plan`. Throws std::invalid_argument for a fixed base or
+// mu_s != mu_k (no bare loop emulates stick/slip or a weld).
 BareInput MakeBareInput(const Scenario& scenario, double step, const std::string& step_key);
 
 // One per engine, each in its own file (bench/bare/<engine>_bare_loop.cc): reads the engine's settings

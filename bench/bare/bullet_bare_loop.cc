@@ -136,9 +136,6 @@ BareLoop PrepareBulletBareLoop(const Scenario& scenario) {
   const BulletSettings settings = ReadBulletSettings(scenario);
   if (settings.base_rotation_free) throw std::invalid_argument("the bullet bare loop has the rotation-free base only");
   auto input = std::make_shared<BareInput>(MakeBareInput(scenario, settings.step, "engines.bullet.step"));
-  if (input->plan.fixed_base || input->plan.static_friction != input->plan.kinetic_friction) {
-    throw std::invalid_argument("the bare loops take a free base with mu_s = mu_k");
-  }
   return [input, iterations = settings.solver_iterations] { return RunBullet(*input, iterations); };
 }
 

@@ -17,7 +17,6 @@
 #include <dart/simulation/World.hpp>
 
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -159,9 +158,6 @@ BareEnd RunDart(const BareInput& in, const DartSettings& settings) {
 BareLoop PrepareDartBareLoop(const Scenario& scenario) {
   const DartSettings settings = ReadDartSettings(scenario);
   auto input = std::make_shared<BareInput>(MakeBareInput(scenario, settings.step, "engines.dart.step"));
-  if (input->plan.fixed_base || input->plan.static_friction != input->plan.kinetic_friction) {
-    throw std::invalid_argument("the bare loops take a free base with mu_s = mu_k");
-  }
   return [input, settings] { return RunDart(*input, settings); };
 }
 

@@ -136,9 +136,6 @@ BareEnd RunMujoco(const BareInput& in, const MujocoSettings& settings) {
 BareLoop PrepareMujocoBareLoop(const Scenario& scenario) {
   const MujocoSettings settings = ReadMujocoSettings(scenario);
   auto input = std::make_shared<BareInput>(MakeBareInput(scenario, settings.step, "engines.mujoco.step"));
-  if (input->plan.fixed_base || input->plan.static_friction != input->plan.kinetic_friction) {
-    throw std::invalid_argument("the bare loops take a free base with mu_s = mu_k");
-  }
   return [input, settings] { return RunMujoco(*input, settings); };
 }
 

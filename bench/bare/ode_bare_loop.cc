@@ -135,9 +135,6 @@ BareLoop PrepareOdeBareLoop(const Scenario& scenario) {
   const OdeSettings settings = ReadOdeSettings(scenario);
   if (settings.base_rotation_free) throw std::invalid_argument("the ode bare loop has the rotation-free base only");
   auto input = std::make_shared<BareInput>(MakeBareInput(scenario, settings.step, "engines.ode.step"));
-  if (input->plan.fixed_base || input->plan.static_friction != input->plan.kinetic_friction) {
-    throw std::invalid_argument("the bare loops take a free base with mu_s = mu_k");
-  }
   dInitODE2(0);
   return [input, settings] { return RunOde(*input, settings); };
 }

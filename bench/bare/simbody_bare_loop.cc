@@ -96,9 +96,6 @@ BareLoop PrepareSimbodyBareLoop(const Scenario& scenario) {
   const SimbodySettings settings = ReadSimbodySettings(scenario);
   if (settings.realize_each_step) throw std::invalid_argument("the simbody bare loop has the M^-1 operator path only");
   auto input = std::make_shared<BareInput>(MakeBareInput(scenario, settings.step, "engines.simbody.step"));
-  if (input->plan.fixed_base || input->plan.static_friction != input->plan.kinetic_friction) {
-    throw std::invalid_argument("the bare loops take a free base with mu_s = mu_k");
-  }
   return [input] { return RunSimbody(*input); };
 }
 
