@@ -112,7 +112,14 @@ std::vector<Event> ReadEvents(const nlohmann::json& j, const std::string& path, 
     } else {
       throw InputError(where + name + ".kind must be slip_start or slip_end (got '" + kind + "')");
     }
-    if (item.contains("direction") && item["direction"].is_number()) event.direction = item["direction"].get<int>();
+    if (item.contains("direction") && item["direction"].is_number()) {
+      // A sign: converting any other number to int could overflow (1e35 did, found by fuzz_result).
+      const double direction = item["direction"].get<double>();
+      if (direction != -1.0 && direction != 0.0 && direction != 1.0) {
+        throw InputError(where + name + ".direction must be -1, 0 or 1 (got " + item["direction"].dump() + ")");
+      }
+      event.direction = static_cast<int>(direction);
+    }
     events.push_back(event);
   }
   return events;

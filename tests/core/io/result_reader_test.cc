@@ -153,6 +153,24 @@ TEST(ResultReader, BadScenarioValueNamesTheJsonFilesLine) {
                   ::testing::HasSubstr("body.plates.0.mass"))));
 }
 
+// fuzz_result found an event direction of 1.6e35 converted to int (undefined behaviour): a direction
+// is the slip's sign, so anything but -1, 0 or 1 is bad input naming the event.
+TEST(ResultReader, AnEventDirectionThatIsNotASignIsBadInput) {
+  const Result written = ShortRun();
+  const fs::path dir = TempDir("bad_direction");
+  const WrittenFiles files = WriteResult(written, Summarize(written), dir.string());
+  std::string text = ReadAll(files.json);
+  const std::string direction = "\"direction\": ";
+  const std::size_t at = text.find(direction);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t value = at + direction.size();
+  text.replace(value, text.find_first_of(",\n}", value) - value, "155555555555555555555555555555555555");
+  WriteText(files.json, text);
+  EXPECT_THAT([&] { ReadResult(files.json, ScenarioSections()); },
+              ::testing::ThrowsMessage<InputError>(::testing::AllOf(
+                  ::testing::HasSubstr("events.0.direction must be -1, 0 or 1"), ::testing::HasSubstr("1.5555"))));
+}
+
 TEST(ResultReader, BadCsvFieldNamesLineColumnAndChannel) {
   const Result written = ShortRun();
   const fs::path dir = TempDir("bad_csv");
