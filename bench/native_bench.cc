@@ -86,3 +86,12 @@ BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond)->ComputeStatis
 
 }  // namespace
 }  // namespace slidelab
+namespace slidelab { namespace {
+void BM_TmpChannelsOnly(benchmark::State& state) {
+  Scenario scenario = ReferenceStudy("botero_romo_free.yaml");
+  scenario.simulation.channels_only = true;
+  const Engine& solver = EngineRegistry::Global().Get("coupled");
+  for (auto _ : state) { Result result = solver.Run(scenario); benchmark::DoNotOptimize(result.columns.data()); }
+}
+BENCHMARK(BM_TmpChannelsOnly)->Unit(benchmark::kMillisecond);
+}}
