@@ -20,7 +20,7 @@ import math
 import os
 import sys
 
-MASKED_KEYS = {"wall_time_s", "csv", "path", "record", "folder"}
+MASKED_KEYS = {"wall_time_s", "csv", "json", "file", "path", "record", "folder"}
 
 
 def numbers(text):
