@@ -1,5 +1,5 @@
 # Google Benchmark programs (never timed tests) and whole-command timing scripts (render_study.sh).
-add_executable(native_bench native_bench.cc bench_main.cc)
+add_executable(native_bench native_bench.cc coupled_floor_bench.cc bench_main.cc)
 target_link_libraries(native_bench PRIVATE slidelab_linked_engines slidelab::engines slidelab::core benchmark::benchmark)
 target_compile_definitions(native_bench PRIVATE SLIDELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                )

@@ -46,6 +46,19 @@ void BM_EngineWithProgress(benchmark::State& state, const char* engine, const ch
   state.counters["reports_per_run"] = static_cast<double>(reports) / static_cast<double>(state.iterations());
 }
 
+// The same with Simulation::channels_only (what calibration runs): no peaks between rows and no
+// energy integrals, the state, switches and channels unchanged. Set against BM_Engine: what the
+// exact peaks and the energies cost.
+void BM_EngineChannelsOnly(benchmark::State& state, const char* engine, const char* file) {
+  Scenario scenario = ReferenceStudy(file);
+  scenario.simulation.channels_only = true;
+  const Engine& solver = EngineRegistry::Global().Get(engine);
+  for (auto _ : state) {
+    Result result = solver.Run(scenario);
+    benchmark::DoNotOptimize(result.columns.data());
+  }
+}
+
 // On a shared, noisy machine the fastest repetition is the steadiest figure: with
 // --benchmark_repetitions=N the aggregates include it beside the mean and median.
 double Fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
@@ -54,6 +67,9 @@ BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.ya
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Fastest);
 BENCHMARK_CAPTURE(BM_EngineWithProgress, coupled_free_study, "coupled", "botero_romo_free.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Fastest);
+BENCHMARK_CAPTURE(BM_EngineChannelsOnly, coupled_free_study, "coupled", "botero_romo_free.yaml")
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Fastest);
 BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")
@@ -86,12 +102,3 @@ BENCHMARK(BM_RigidBlockKernel2000)->Unit(benchmark::kMicrosecond)->ComputeStatis
 
 }  // namespace
 }  // namespace slidelab
-namespace slidelab { namespace {
-void BM_TmpChannelsOnly(benchmark::State& state) {
-  Scenario scenario = ReferenceStudy("botero_romo_free.yaml");
-  scenario.simulation.channels_only = true;
-  const Engine& solver = EngineRegistry::Global().Get("coupled");
-  for (auto _ : state) { Result result = solver.Run(scenario); benchmark::DoNotOptimize(result.columns.data()); }
-}
-BENCHMARK(BM_TmpChannelsOnly)->Unit(benchmark::kMillisecond);
-}}
