@@ -4,6 +4,7 @@
 // switch tests, peaks or energies unless a benchmark says so.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -81,13 +82,9 @@ void BM_CoupledFloor_AdvanceSampleReadRow(benchmark::State& state) {
 }
 BENCHMARK(BM_CoupledFloor_AdvanceSampleReadRow)->Unit(benchmark::kMillisecond);
 
-// One turn probe's propagation as the study needs 9,021 of them (settings.peak_turns) and the
-// switch searches about 3,000 more: fresh coefficients for a step of a fraction of 1 ms, the
-// advance, and the table at that time. Times are spread over the motion, fractions uniform.
-void BM_CoupledFloor_FreshPropagation(benchmark::State& state) {
-  const Study& study = FreeStudy();
-  const LinearResponse& stick = study.stick;
-  const double gx = study.problem.gravity_along;
+// Probes as the turns fall: a step's start (s) anywhere in the 32 s of motion and a time into it (s),
+// uniform over the step.
+std::vector<std::pair<double, double>> ProbeTimes() {
   std::mt19937_64 random(18);
   std::uniform_real_distribution<double> fraction(0.0, 1.0);
   std::vector<std::pair<double, double>> probes(4096);
@@ -95,6 +92,17 @@ void BM_CoupledFloor_FreshPropagation(benchmark::State& state) {
     start = std::floor(32000.0 * fraction(random)) * kStep;
     tau = fraction(random) * kStep;
   }
+  return probes;
+}
+
+// One turn probe's propagation as the study needs 9,021 of them (settings.peak_turns) and the
+// switch searches about 3,000 more: fresh coefficients for a step of a fraction of 1 ms, the
+// advance, and the table at that time.
+void BM_CoupledFloor_FreshPropagation(benchmark::State& state) {
+  const Study& study = FreeStudy();
+  const LinearResponse& stick = study.stick;
+  const double gx = study.problem.gravity_along;
+  const std::vector<std::pair<double, double>> probes = ProbeTimes();
   LinearResponse::ComplexVector y0 = LinearResponse::ComplexVector::Constant(stick.mode_count(), {1e-3, 2e-3});
   LinearResponse::StepCoefficients coefficients;
   std::size_t next = 0;
@@ -111,6 +119,24 @@ void BM_CoupledFloor_FreshPropagation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CoupledFloor_FreshPropagation)->Unit(benchmark::kNanosecond);
+
+// The table's part of that probe alone: the step's forcing at its start and the table at the
+// probe's time (one sine and cosine per sinusoid).
+void BM_CoupledFloor_TableAtAProbe(benchmark::State& state) {
+  const Study& study = FreeStudy();
+  const double gx = study.problem.gravity_along;
+  const std::vector<std::pair<double, double>> probes = ProbeTimes();
+  std::size_t next = 0;
+  for (auto _ : state) {
+    const auto [start, tau] = probes[next++ % probes.size()];
+    const StepForcing forcing = TableForcing(study.table, start, -gx);
+    double a, v, u, jerk;
+    study.table.EvaluateInto(start + tau, Side::kRight, &a, &v, &u, &jerk);
+    benchmark::DoNotOptimize(forcing);
+    benchmark::DoNotOptimize(a);
+  }
+}
+BENCHMARK(BM_CoupledFloor_TableAtAProbe)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace slidelab
