@@ -3,10 +3,11 @@
 
 When a change to a solver is meant to move results only by rounding, byte-identical fingerprints
 cannot show it; this reads every CSV and JSON file present in both folders and prints, per file, the
-largest difference of any number, absolute and relative to the value itself, and where it is. The
-CSV files print 10 significant digits, so a change of the last bits shows there only as a last-digit
-flip (up to 5e-10 of the value): CSV differences are held to --csv-limit, JSON ones (printed in full)
-to --limit. Files, rows, columns or keys present on one side only
+largest difference of any number, absolute and relative, and where it is: in a CSV relative to the
+largest magnitude of its column (a channel that crosses zero is not judged by its values next to
+zero), in a JSON relative to the value itself. The CSV files print 10 significant digits, so a change
+of the last bits shows there only as a last-digit flip (up to 5e-10 of the value): CSV differences are
+held to --csv-limit, JSON ones (printed in full) to --limit. Files, rows, columns or keys present on one side only
 are listed as such: those are real differences, not rounding.
 
   scripts/output_differences.py BEFORE_DIR AFTER_DIR [--limit 1e-12] [--csv-limit 1e-9]
@@ -20,7 +21,7 @@ import math
 import os
 import sys
 
-MASKED_KEYS = {"wall_time_s", "csv", "json", "file", "path", "record", "folder"}
+MASKED_KEYS = {"wall_time_s", "csv", "csv_hash", "json", "file", "path", "record", "folder"}
 
 
 def numbers(text):
@@ -38,6 +39,19 @@ def compare_csv(path_a, path_b, report):
         report.shape(f"{len(rows_a)} vs {len(rows_b)} rows, or other columns")
         return
     header = rows_a[0] if rows_a else []
+    # Each column's largest magnitude: a difference is measured against the column's scale, so a
+    # channel that crosses zero is not judged by its values next to zero.
+    scale = [0.0] * len(header)
+    for row in rows_a[1:] + rows_b[1:]:
+        for j, cell in enumerate(row[:len(header)]):
+            value = numbers(cell)
+            if value is not None and math.isfinite(value):
+                scale[j] = max(scale[j], abs(value))
+    # The energy residual is a sum of the energy terms that cancels to rounding: its scale is theirs.
+    energies = [scale[j] for j, name in enumerate(header) if name.startswith("energy_")]
+    for j, name in enumerate(header):
+        if name == "energy_residual" and energies:
+            scale[j] = max(energies)
     for i, (row_a, row_b) in enumerate(zip(rows_a[1:], rows_b[1:]), start=2):
         if len(row_a) != len(row_b):
             report.shape(f"line {i}: {len(row_a)} vs {len(row_b)} cells")
@@ -49,7 +63,7 @@ def compare_csv(path_a, path_b, report):
             if a is None or b is None:
                 report.shape(f"line {i}, column {header[j]}: '{cell_a}' vs '{cell_b}'")
                 continue
-            report.number(abs(a - b), max(abs(a), abs(b)), f"line {i}, column {header[j]}")
+            report.number(abs(a - b), scale[j], f"line {i}, column {header[j]}")
 
 
 def compare_json(a, b, where, report):
