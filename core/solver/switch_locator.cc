@@ -97,14 +97,12 @@ double SwitchLocator::Locate(PhaseState* from, double lo, double hi, int branch)
     else lo = t;
     if (hi - lo <= event_time_tolerance_) break;
     double next = rate != 0.0 ? t - value / rate : 0.5 * (lo + hi);
-    // Newton that barely moves has converged from one side: step just across, so the bracket
-    // closes. (Tested before the bracket: a step shorter than t's last bit lands on t itself, which
-    // the bracket test took for a failed step and answered with 30 halvings.)
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // Newton that barely moves the far end: step just across so the bracket shrinks.
     if (std::abs(next - t) < 0.25 * event_time_tolerance_) {
       next = after ? t - 0.5 * event_time_tolerance_ : t + 0.5 * event_time_tolerance_;
     }
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    t = next;
+    t = std::clamp(next, lo, hi);
   }
   return hi;  // the first time known to be past the switch
 }

@@ -2,4 +2,4 @@ description: SYNTHETIC recording of botero_romo_free (coupled model, mu_s 0.36, 
 synthetic: true
 rename: {LVDT: sliding_disp}
 units: {sliding_disp: mm}
-csv_hash: 83d32ec34f929936   # ties this sidecar to its CSV
+csv_hash: 9bb6e24ced5de0b3   # ties this sidecar to its CSV

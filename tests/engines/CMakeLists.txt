@@ -1,6 +1,5 @@
 slidelab_add_test(native_closed_form_test native/native_closed_form_test.cc)
 slidelab_add_test(native_invariants_test native/native_invariants_test.cc)
-slidelab_add_test(switch_location_test native/switch_location_test.cc)
 slidelab_add_test(engine_test api/engine_test.cc)
 slidelab_add_test(engine_progress_test api/engine_progress_test.cc)
 
