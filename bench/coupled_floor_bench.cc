@@ -13,6 +13,7 @@
 #include "core/model/result.h"
 #include "core/model/table_motion.h"
 #include "core/solver/linear_response.h"
+#include "core/solver/phase_dynamics.h"
 #include "core/solver/table_forcing.h"
 #include "engines/builtin_engines.h"
 #include "engines/native/native_problem.h"
@@ -23,39 +24,38 @@ namespace {
 constexpr double kStep = 1e-3;     // s, the study's internal step and row interval
 constexpr int kStudySteps = 34000;  // 34 s: 32 s of motion and 2 s of rest
 
+// The free study as the solver sets it up; its stick phase's response is PhaseDynamics' own.
 struct Study {
+  Study()
+      : scenario(LoadScenario(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml",
+                              BuiltinScenarioSections())),
+        problem(NativeProblem(scenario)),
+        table(TableMotion::FromExcitation(scenario.excitation)),
+        phases(problem, table) {}
   Scenario scenario;
   SlidingProblem problem;
   TableMotion table;
-  LinearResponse stick;
+  PhaseDynamics phases;  // reads `table`, so a Study stays where it is made
 };
 
 const Study& FreeStudy() {
-  static const Study study = [] {
-    Scenario scenario = LoadScenario(std::string(SLIDELAB_SOURCE_DIR) + "/scenarios/botero_romo_free.yaml",
-                                     BuiltinScenarioSections());
-    SlidingProblem problem = NativeProblem(scenario);
-    TableMotion table = TableMotion::FromExcitation(scenario.excitation);
-    const BodyModel& body = problem.body;
-    LinearResponse stick(body.mass, body.damping, body.stiffness, -body.coupling);
-    return Study{std::move(scenario), std::move(problem), std::move(table), std::move(stick)};
-  }();
+  static const Study study;
   return study;
 }
 
 // Per step: the modal state advanced over the step by the cached coefficients under the table's
 // forcing (the stick phase throughout: the phase with the sinusoids), the table sampled at the
 // step's end, u, u' and u'' of the plates read out, and a row of the study's channels stored (26
-// for three plates; those not computed here stay 0).
+// for three plates; the table's, the base's and the plates' set as the solver sets them, the rest 0).
 void BM_CoupledFloor_AdvanceSampleReadRow(benchmark::State& state) {
   const Study& study = FreeStudy();
-  const LinearResponse& stick = study.stick;
+  const LinearResponse& stick = study.phases.stick_response();
   const double gx = study.problem.gravity_along;
   const int n = stick.size();
-  Scenario scenario = study.scenario;
-  std::vector<double> motion(3 * n), row(MakeResult("floor", scenario).columns.size(), 0.0);
+  const ChannelLayout layout(n);
+  std::vector<double> motion(3 * n), row(layout.count, 0.0);
   for (auto _ : state) {
-    Result result = MakeResult("floor", scenario);
+    Result result = MakeResult("floor", study.scenario);
     RowAppender rows(&result);
     LinearResponse::ComplexVector y = LinearResponse::ComplexVector::Zero(stick.mode_count());
     LinearResponse::StepCoefficients coefficients;
@@ -67,11 +67,15 @@ void BM_CoupledFloor_AdvanceSampleReadRow(benchmark::State& state) {
       double a, v, u, jerk;
       study.table.EvaluateInto(t + kStep, Side::kRight, &a, &v, &u, &jerk);
       stick.Readout(y, a - gx, motion.data());
-      row[0] = t + kStep;
-      row[1] = a;
-      row[2] = v;
-      row[3] = u;
-      for (int i = 0; i < 3 * n; ++i) row[4 + i] = motion[i];
+      row[layout.time] = t + kStep;
+      row[layout.table_acc] = a;
+      row[layout.table_vel] = v;
+      row[layout.table_disp] = u;
+      row[layout.base_acc] = a;  // sticking
+      for (int i = 0; i < n; ++i) {
+        row[layout.plate_disp(i)] = motion[i];
+        row[layout.plate_acc(i)] = a + motion[2 * n + i];
+      }
       rows.Append(row.data());
     }
     rows.Flush();
@@ -100,7 +104,7 @@ std::vector<std::pair<double, double>> ProbeTimes() {
 // advance, and the table at that time.
 void BM_CoupledFloor_FreshPropagation(benchmark::State& state) {
   const Study& study = FreeStudy();
-  const LinearResponse& stick = study.stick;
+  const LinearResponse& stick = study.phases.stick_response();
   const double gx = study.problem.gravity_along;
   const std::vector<std::pair<double, double>> probes = ProbeTimes();
   LinearResponse::ComplexVector y0 = LinearResponse::ComplexVector::Constant(stick.mode_count(), {1e-3, 2e-3});

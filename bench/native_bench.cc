@@ -23,8 +23,12 @@ const Scenario& ReferenceStudy(const char* file) {
   return found->second;
 }
 
-void BM_Engine(benchmark::State& state, const char* engine, const char* file) {
-  const Scenario& scenario = ReferenceStudy(file);
+// channels_only: Simulation::channels_only (what calibration runs), no peaks between rows and no
+// energy integrals, the state, switches and channels unchanged; set against the full run, what the
+// exact peaks and the energies cost.
+void BM_Engine(benchmark::State& state, const char* engine, const char* file, bool channels_only = false) {
+  Scenario scenario = ReferenceStudy(file);
+  scenario.simulation.channels_only = channels_only;
   const Engine& solver = EngineRegistry::Global().Get(engine);
   for (auto _ : state) {
     Result result = solver.Run(scenario);
@@ -46,19 +50,6 @@ void BM_EngineWithProgress(benchmark::State& state, const char* engine, const ch
   state.counters["reports_per_run"] = static_cast<double>(reports) / static_cast<double>(state.iterations());
 }
 
-// The same with Simulation::channels_only (what calibration runs): no peaks between rows and no
-// energy integrals, the state, switches and channels unchanged. Set against BM_Engine: what the
-// exact peaks and the energies cost.
-void BM_EngineChannelsOnly(benchmark::State& state, const char* engine, const char* file) {
-  Scenario scenario = ReferenceStudy(file);
-  scenario.simulation.channels_only = true;
-  const Engine& solver = EngineRegistry::Global().Get(engine);
-  for (auto _ : state) {
-    Result result = solver.Run(scenario);
-    benchmark::DoNotOptimize(result.columns.data());
-  }
-}
-
 // On a shared, noisy machine the fastest repetition is the steadiest figure: with
 // --benchmark_repetitions=N the aggregates include it beside the mean and median.
 double Fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
@@ -69,7 +60,7 @@ BENCHMARK_CAPTURE(BM_Engine, coupled_free_study, "coupled", "botero_romo_free.ya
 BENCHMARK_CAPTURE(BM_EngineWithProgress, coupled_free_study, "coupled", "botero_romo_free.yaml")
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Fastest);
-BENCHMARK_CAPTURE(BM_EngineChannelsOnly, coupled_free_study, "coupled", "botero_romo_free.yaml")
+BENCHMARK_CAPTURE(BM_Engine, coupled_free_study_channels_only, "coupled", "botero_romo_free.yaml", true)
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Fastest);
 BENCHMARK_CAPTURE(BM_Engine, coupled_fixed_study, "coupled", "botero_romo_fixed.yaml")
