@@ -56,8 +56,11 @@ def compare_csv(path_a, path_b, report):
         if len(row_a) != len(row_b):
             report.shape(f"line {i}: {len(row_a)} vs {len(row_b)} cells")
             return
+        if len(row_a) > len(header):
+            report.shape(f"line {i}: {len(row_a)} cells under {len(header)} columns")
+            return
         for j, (cell_a, cell_b) in enumerate(zip(row_a, row_b)):
-            if cell_a == cell_b or (j < len(header) and header[j] in MASKED_KEYS):
+            if cell_a == cell_b or header[j] in MASKED_KEYS:
                 continue
             a, b = numbers(cell_a), numbers(cell_b)
             if a is None or b is None:
